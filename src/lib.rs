@@ -1,0 +1,18 @@
+//! narrows: ship traffic in shallow, confined water.
+//!
+//! Every vessel is a 3-degree-of-freedom manoeuvring model whose hull forces change with the
+//! water depth. This crate is the library; the `narrows` binary is a thin command line over it.
+//! Modules mirror the concepts of design.md: [`ship`] (one vessel), [`interaction`] (empirical
+//! forces and sinkage from the surroundings), [`manoeuvre`] (the IMO standard manoeuvres),
+//! [`scenario`] (scenario files), [`record`] (tabular outputs).
+
+pub mod error;
+pub mod interaction;
+pub mod manoeuvre;
+pub mod record;
+pub mod scenario;
+pub mod ship;
+pub mod units;
+pub mod validity;
+
+pub use error::{Error, InputError, Result};

@@ -1,0 +1,82 @@
+//! Self-propulsion at the design point, and the rpm that holds a given speed.
+//!
+//! How the design condition is made self-propelled and steady (straight ahead, v = r = 0,
+//! rudder amidships, deep water), X_hull + X_resistance + X_propeller = 0 at the design speed:
+//! - the resistance is known (thesis C_TL, MMG R'0): the design rpm is solved by bisection;
+//! - the design rpm is known (`hull.resistance.kind = "calibrated"`, the Mariner): the
+//!   resistance coefficient k of X_R = -k u|u| is solved in closed form,
+//!   k = (X_hull + X_propeller)/V^2 at the design point.
+//! At another speed or depth, [`self_propulsion_rps`] solves the rpm the same way with the
+//! vessel's depth-corrected coefficients; the manoeuvres approach at that rpm.
+
+use super::model::{HullModel, Ship};
+use super::polynomial::StepCoefficients;
+use crate::error::InputError;
+use crate::units::rps_to_rpm;
+
+/// Net surge force straight ahead at speed `u` and `n` rev/s.
+pub fn surge_balance(ship: &Ship, c: &StepCoefficients, u: f64, n: f64) -> f64 {
+    ship.forces(c, u, 0.0, 0.0, 0.0, n).0.total()[0]
+}
+
+/// The rev/s in [0, max] at which the straight-ahead surge force vanishes, or None if even the
+/// maximum cannot hold `u`.
+pub fn self_propulsion_rps(ship: &Ship, c: &StepCoefficients, u: f64) -> Option<f64> {
+    let hi = ship.max_rps;
+    if surge_balance(ship, c, u, hi) < 0.0 {
+        return None;
+    }
+    if surge_balance(ship, c, u, 0.0) >= 0.0 {
+        return Some(0.0);
+    }
+    let (mut lo, mut hi) = (0.0, hi);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if surge_balance(ship, c, u, mid) < 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+        if hi - lo < 1e-12 {
+            break;
+        }
+    }
+    Some(0.5 * (lo + hi))
+}
+
+pub(crate) fn calibrate_design_point(ship: &mut Ship, source: &str) -> Result<(), InputError> {
+    let v = ship.design_speed;
+    let calibrate_resistance = matches!(&ship.model, HullModel::Polynomial { hull, .. } if hull.resistance_k == 0.0);
+    let c = ship.new_step_coefficients();
+    if calibrate_resistance {
+        let net = surge_balance(ship, &c, v, ship.design_rps);
+        if net <= 0.0 {
+            return Err(InputError::new(
+                source,
+                "design.rpm",
+                format!(
+                    "at {} rpm the propeller gives no net thrust at the design speed, so no \
+                     resistance can balance it",
+                    rps_to_rpm(ship.design_rps)
+                ),
+                "raise design.rpm or the propeller diameter, or lower design.speed_kn",
+            ));
+        }
+        if let HullModel::Polynomial { hull, .. } = &mut ship.model {
+            hull.resistance_k = net / (v * v);
+        }
+    } else {
+        match self_propulsion_rps(ship, &c, v) {
+            Some(n) if n > 0.0 => ship.design_rps = n,
+            _ => {
+                return Err(InputError::new(
+                    source,
+                    "propeller.max_rpm",
+                    "the propeller cannot hold the design speed within max_rpm",
+                    "raise propeller.max_rpm or the diameter, or lower design.speed_kn",
+                ));
+            }
+        }
+    }
+    Ok(())
+}

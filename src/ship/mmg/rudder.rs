@@ -1,0 +1,87 @@
+//! MMG rudder forces (Yasukawa & Yoshimura 2015, eqs 12-14, 17-21):
+//!   uR = eps u (1 - wP) sqrt( eta {1 + kappa (sqrt(1 + 8 KT/(pi J^2)) - 1)}^2 + (1 - eta) )
+//!   vR = U gammaR betaR,  betaR = beta - l'R r',  gammaR = gamma- (betaR < 0) or gamma+
+//!   alphaR = delta - atan(vR/uR),  FN = (rho/2) AR UR^2 f_alpha sin(alphaR)
+//!   XR = -(1 - tR) FN sin(delta),  YR = -(1 + aH) FN cos(delta),  NR = -(xR + aH xH) FN cos(delta)
+//! with eta = Dp/HR. Written so that it stays finite at J = 0 (bollard):
+//!   u(1-wP) sqrt(1 + 8 KT/(pi J^2)) = sqrt(uA^2 + 8 KT (n Dp)^2 / pi).
+//! Outside the first propeller quadrant (KT = 0 there, see propeller.rs) the slipstream term
+//! drops out and the rudder sees uR = eps uA.
+
+use super::propeller::Working;
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Rudder {
+    pub area: f64,
+    pub eta: f64,
+    pub tr: f64,
+    pub ah: f64,
+    /// xH, m (x'H L).
+    pub xh: f64,
+    /// xR, m (x'R L).
+    pub xr: f64,
+    pub gamma_minus: f64,
+    pub gamma_plus: f64,
+    pub lr_prime: f64,
+    pub epsilon: f64,
+    pub kappa: f64,
+    pub f_alpha: f64,
+}
+
+impl Rudder {
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    pub fn forces(
+        &self,
+        rho: f64,
+        l: f64,
+        dp: f64,
+        p: &Working,
+        u: f64,
+        v: f64,
+        r: f64,
+        n: f64,
+        delta: f64,
+    ) -> [f64; 3] {
+        let big_u = (u * u + v * v).sqrt();
+        let (beta, rp) = if big_u > 1e-9 {
+            ((-v).atan2(u), r * l / big_u)
+        } else {
+            (0.0, 0.0)
+        };
+        let ua = p.ua;
+        let slip = if p.kt > 0.0 && n > 0.0 && ua >= 0.0 {
+            let nd = n * dp;
+            ua * (1.0 - self.kappa)
+                + self.kappa * (ua * ua + 8.0 * p.kt * nd * nd / std::f64::consts::PI).max(0.0).sqrt()
+        } else {
+            ua
+        };
+        let ur = self.epsilon * (self.eta * slip * slip + (1.0 - self.eta) * ua * ua).sqrt() * ua_sign(ua);
+        let beta_r = beta - self.lr_prime * rp;
+        let gamma = if beta_r < 0.0 { self.gamma_minus } else { self.gamma_plus };
+        let vr = big_u * gamma * beta_r;
+        let inflow = if ur.abs() > 1e-9 {
+            (vr / ur).atan()
+        } else if vr != 0.0 {
+            vr.signum() * std::f64::consts::FRAC_PI_2
+        } else {
+            0.0
+        };
+        let alpha = delta - inflow;
+        let fn_ = 0.5 * rho * self.area * (ur * ur + vr * vr) * self.f_alpha * alpha.sin();
+        let (s, c) = delta.sin_cos();
+        [
+            -(1.0 - self.tr) * fn_ * s,
+            -(1.0 + self.ah) * fn_ * c,
+            -(self.xr + self.ah * self.xh) * fn_ * c,
+        ]
+    }
+}
+
+/// The rudder inflow keeps the sign of the advance speed (astern flow comes from behind) but a
+/// propeller at bollard pull (uA = 0) still washes it from ahead.
+#[inline]
+fn ua_sign(ua: f64) -> f64 {
+    if ua < 0.0 { -1.0 } else { 1.0 }
+}

@@ -1,0 +1,233 @@
+//! Polynomial (Abkowitz/Taylor) hull: any set of named cubic coefficients, thesis eqs 2.3-2.7
+//! with the errata of formulas.md sections 1-3.
+//!
+//!   X'q = sum_i X'_i u'^a v'^b r'^c dR^e,  likewise Y'q and N'q         (eq 2.5, generalised)
+//!   Xq = X'q (rho/2) V^2 A,  Yq = Y'q (rho/2) V^2 A,  Nq = N'q (rho/2) V^2 A L          (eq 2.3)
+//!   A = L T (the thesis's prime system) or L^2 (Chislett & Strom-Tejsen / Fossen)
+//!   u' = u/V (absolute) or (u - U0)/V (perturbation, Fossen's Mariner); v' = v/V; r' = r L/V
+//!
+//! Coefficient construction (eq 2.6, formulas.md section 3), applied in this order:
+//! - on loading: the published rudder sign on every term odd in dR, the kappa adjustment factors,
+//!   and K_R on every rudder term;
+//! - once per step: the trim corrections (1 + b tau') of Inoue et al. (1981) on Y'v, Y'r, N'v,
+//!   N'r, and the Kijima shallow-water factor chosen by the term's (v, r) exponents. Terms with a
+//!   rudder angle are not corrected by Kijima (it corrects hull derivatives), and u exponents are
+//!   ignored in the choice, so the Mariner's Yvu shares Yv's factor.
+//! - The surge resistance is explicit: X_R = -k u|u|, with k from C_TL (X'uu = -C_TL m') or
+//!   calibrated to self-propulsion at the design point, times the shallow-water surge factor.
+//!
+//! Zero speed: with V = 0 every prime is undefined and the hull force is taken as zero (it tends
+//! to zero for every term of order <= 2 and is bounded by the ones of order 3 in v).
+
+use super::shallow::kijima::Factors;
+use super::spec::{
+    Exponents, PolynomialSpec, PrimeSystem, ResistanceSpec, TrimCorrection, VelocityForm,
+    parse_monomial,
+};
+
+/// One term c u'^a v'^b r'^c dR^e of a force polynomial.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Term {
+    /// The key as written in the ship file.
+    pub key: &'static str,
+    /// Coefficient after rudder sign, kappa and K_R (before trim and depth corrections).
+    pub coef: f64,
+    pub e: Exponents,
+    /// Trim-correction slope b of (1 + b tau'), or 0.
+    pub trim_b: f64,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct PolynomialHull {
+    pub x: Vec<Term>,
+    pub y: Vec<Term>,
+    pub n: Vec<Term>,
+    pub prime: PrimeSystem,
+    pub velocity: VelocityForm,
+    /// U0, m/s (perturbation form only).
+    pub reference_speed: f64,
+    /// Resistance X_R = -k u|u| in deep water, N/(m/s)^2. Set by calibration when not known.
+    pub resistance_k: f64,
+}
+
+/// Per-step coefficients of one vessel (trim- and depth-corrected), in the order of the terms.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct StepCoefficients {
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+    pub n: Vec<f64>,
+    /// Resistance factor k in X_R = -k u|u| (polynomial) or R'0 (MMG), depth-corrected.
+    pub resistance: f64,
+}
+
+/// Leak a key for the lifetime of the program: ship models are loaded once per run, and the
+/// names are wanted in reports.
+fn intern(s: &str) -> &'static str {
+    Box::leak(s.to_string().into_boxed_str())
+}
+
+impl PolynomialHull {
+    /// Build from the ship file; `mass_kg` and `lpp_m` dimension the C_TL resistance.
+    pub fn from_spec(spec: &PolynomialSpec, mass_kg: f64, lpp_m: f64) -> Self {
+        let sign = spec.published_rudder_sign as f64;
+        let b3 = {
+            let yv = find(&spec.y, (0, 1, 0, 0)).unwrap_or(0.0);
+            let nv = find(&spec.n, (0, 1, 0, 0)).unwrap_or(0.0);
+            if nv != 0.0 { -0.27 * yv / nv } else { 0.0 }
+        };
+        let build = |force: char, table: &std::collections::BTreeMap<String, f64>| -> Vec<Term> {
+            table
+                .iter()
+                .map(|(k, v)| {
+                    let e = parse_monomial(k).expect("validated");
+                    let mut coef = *v;
+                    if e.3 % 2 == 1 {
+                        coef *= sign;
+                    }
+                    if e.3 > 0 {
+                        coef *= spec.rudder_area_factor;
+                    }
+                    for (kk, kv) in &spec.kappa {
+                        if kk.starts_with(force) && parse_monomial(&kk[1..]) == Some(e) {
+                            coef *= kv;
+                        }
+                    }
+                    let trim_b = match (spec.trim_correction, force, e) {
+                        (TrimCorrection::Inoue1981, 'Y', (0, 1, 0, 0)) => 2.0 / 3.0,
+                        (TrimCorrection::Inoue1981, 'Y', (0, 0, 1, 0)) => 0.8,
+                        (TrimCorrection::Inoue1981, 'N', (0, 1, 0, 0)) => b3,
+                        (TrimCorrection::Inoue1981, 'N', (0, 0, 1, 0)) => 0.3,
+                        _ => 0.0,
+                    };
+                    Term {
+                        key: intern(k),
+                        coef,
+                        e,
+                        trim_b,
+                    }
+                })
+                .collect()
+        };
+        let resistance_k = match spec.resistance {
+            // X'uu u'^2 (rho/2) V^2 L T with X'uu = -C_TL m' is R = C_TL m u^2 / L
+            // (formulas.md section 3, note a).
+            ResistanceSpec::CTl { c_tl } => c_tl * mass_kg / lpp_m,
+            ResistanceSpec::Calibrated => 0.0,
+        };
+        Self {
+            x: build('X', &spec.x),
+            y: build('Y', &spec.y),
+            n: build('N', &spec.n),
+            prime: spec.prime_system,
+            velocity: spec.velocity,
+            reference_speed: spec
+                .reference_speed_kn
+                .map_or(0.0, crate::units::kn_to_ms),
+            resistance_k,
+        }
+    }
+
+    pub fn new_step_coefficients(&self) -> StepCoefficients {
+        StepCoefficients {
+            x: vec![0.0; self.x.len()],
+            y: vec![0.0; self.y.len()],
+            n: vec![0.0; self.n.len()],
+            resistance: self.resistance_k,
+        }
+    }
+
+    /// Once per step: trim corrections and shallow-water factors. No allocation.
+    pub fn update(&self, f: &Factors, tau: f64, surge_factor: f64, out: &mut StepCoefficients) {
+        let apply = |force: char, terms: &[Term], out: &mut [f64]| {
+            for (t, o) in terms.iter().zip(out.iter_mut()) {
+                let depth = if t.e.3 == 0 && force != 'X' {
+                    f.for_term(force, t.e.1, t.e.2)
+                } else {
+                    1.0
+                };
+                *o = t.coef * (1.0 + t.trim_b * tau) * depth;
+            }
+        };
+        apply('X', &self.x, &mut out.x);
+        apply('Y', &self.y, &mut out.y);
+        apply('N', &self.n, &mut out.n);
+        out.resistance = self.resistance_k * surge_factor;
+    }
+
+    /// Hull forces split into (without rudder terms, rudder terms), in N and N m, plus the
+    /// resistance in the first. `q` = (rho/2) A, `l` = L.
+    #[inline]
+    pub fn forces(
+        &self,
+        c: &StepCoefficients,
+        q: f64,
+        l: f64,
+        u: f64,
+        v: f64,
+        r: f64,
+        delta: f64,
+    ) -> ([f64; 3], [f64; 3]) {
+        let vv = u * u + v * v;
+        let res = -c.resistance * u * u.abs();
+        if vv <= 1e-12 {
+            return ([res, 0.0, 0.0], [0.0; 3]);
+        }
+        let big_v = vv.sqrt();
+        let inv = 1.0 / big_v;
+        let up = match self.velocity {
+            VelocityForm::Absolute => u * inv,
+            VelocityForm::Perturbation => (u - self.reference_speed) * inv,
+        };
+        let pu = powers(up);
+        let pv = powers(v * inv);
+        let pr = powers(r * l * inv);
+        let pd = powers(delta);
+        let sum = |terms: &[Term], coefs: &[f64]| -> (f64, f64) {
+            let (mut hull, mut rudder) = (0.0, 0.0);
+            for (t, k) in terms.iter().zip(coefs) {
+                let val = k
+                    * pu[t.e.0 as usize]
+                    * pv[t.e.1 as usize]
+                    * pr[t.e.2 as usize]
+                    * pd[t.e.3 as usize];
+                if t.e.3 == 0 {
+                    hull += val;
+                } else {
+                    rudder += val;
+                }
+            }
+            (hull, rudder)
+        };
+        let qf = q * vv;
+        let (xh, xr) = sum(&self.x, &c.x);
+        let (yh, yr) = sum(&self.y, &c.y);
+        let (nh, nr) = sum(&self.n, &c.n);
+        (
+            [xh * qf + res, yh * qf, nh * qf * l],
+            [xr * qf, yr * qf, nr * qf * l],
+        )
+    }
+
+    /// Coefficient of a term as loaded (rudder sign, kappa and K_R applied).
+    pub fn coefficient(&self, force: char, e: Exponents) -> Option<f64> {
+        let terms = match force {
+            'X' => &self.x,
+            'Y' => &self.y,
+            _ => &self.n,
+        };
+        terms.iter().find(|t| t.e == e).map(|t| t.coef)
+    }
+}
+
+#[inline]
+fn powers(x: f64) -> [f64; 5] {
+    let x2 = x * x;
+    [1.0, x, x2, x2 * x, x2 * x2]
+}
+
+fn find(table: &std::collections::BTreeMap<String, f64>, e: Exponents) -> Option<f64> {
+    table
+        .iter()
+        .find(|(k, _)| parse_monomial(k) == Some(e))
+        .map(|(_, v)| *v)
+}

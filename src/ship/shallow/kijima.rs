@@ -1,0 +1,314 @@
+//! Shallow-water factors on the hull derivatives: Kijima, Nakiri, Tsutsui & Matsunaga (1990),
+//! "Prediction method of ship manoeuvrability in deep and shallow waters", MARSIM & ICSM 90.
+//! The thesis calls them "Matsunaga (1993)", eqs 2.14-2.16; the canonical forms, with the
+//! errata to the seed, are formulas.md section 8.
+//!
+//! Inputs: h = Teff/H (effective draught over depth, Teff = T + sinkage, eq 2.16), Cb, B, L.
+//! Output: one multiplicative factor per corrected derivative; every factor is 1 at h = 0.
+//!
+//! Choices where the sources leave them open (each named here and tested below):
+//! - `FYRRR_C1 = -0.156e5`: the thesis's first coefficient of fYrrr (the Maimun transcription has
+//!   -0.15e5; formulas.md section 15, open item 3).
+//! - fYvrr uses the thesis form f(-0.213 dbt + 1.8) (the Maimun "-2.13 Cb/B" is dimensionally
+//!   wrong).
+//! - fYr uses the corrected a3 = -38 bdt^2 + 197 bdt - 250; the seed's printed sign gives
+//!   fYr = -283.5 at H/T = 1.2 for the thesis ship (`seed_fyr_is_wrong` below).
+//! - Y'vvv IS corrected with fYvvv, although the thesis's eq 2.14 leaves it out (an oversight).
+//! - The singular limit h -> 1: h is clamped to `H_OVER_T_BOX.lo`.. by the validity policy, and in
+//!   every case to at most `H_MAX` = 0.95 so that the power-type factors stay finite.
+//!
+//! Validity box (a project choice, formulas.md section 8 gives no table): H/T >= 1.2, the
+//! shallowest condition of the thesis and of SIMMAN 2020; and Cb 0.70-0.85 for the polynomial
+//! (nonlinear) factors, whose roots cluster around the tanker hulls of the regression base. The
+//! Cb box is reported, not clamped: a hull's Cb is what it is.
+
+use crate::validity::{Range, ValidityPolicy};
+
+/// Depth box of the regression: H/T from 1.2 (the shallowest tested) to infinity.
+pub const H_OVER_T_BOX: Range = Range::new("h_over_t", 1.2, f64::INFINITY);
+/// Block-coefficient box of the nonlinear polynomial factors.
+pub const CB_BOX: Range = Range::new("block_coefficient", 0.70, 0.85);
+/// Hard limit on T/H, whatever the policy: the power-type factors are singular at 1.
+pub const H_MAX: f64 = 0.95;
+/// First coefficient of fYrrr, as the thesis prints it.
+pub const FYRRR_C1: f64 = -0.156e5;
+
+/// Inputs, SI.
+#[derive(Debug, Clone, Copy)]
+pub struct Input {
+    /// Effective draught Teff = T + sinkage, m.
+    pub draught_m: f64,
+    /// Water depth, m (may be infinite: deep water).
+    pub depth_m: f64,
+    pub beam_m: f64,
+    pub lpp_m: f64,
+    pub block_coefficient: f64,
+}
+
+/// One factor per corrected derivative (formulas.md section 8 table).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Factors {
+    pub yv: f64,
+    pub yr: f64,
+    pub yvvv: f64,
+    pub yvvr: f64,
+    pub yvrr: f64,
+    pub yrrr: f64,
+    pub nv: f64,
+    pub nr: f64,
+    pub nvvv: f64,
+    pub nvvr: f64,
+    pub nvrr: f64,
+    pub nrrr: f64,
+}
+
+impl Factors {
+    pub const DEEP: Factors = Factors {
+        yv: 1.0,
+        yr: 1.0,
+        yvvv: 1.0,
+        yvvr: 1.0,
+        yvrr: 1.0,
+        yrrr: 1.0,
+        nv: 1.0,
+        nr: 1.0,
+        nvvv: 1.0,
+        nvvr: 1.0,
+        nvrr: 1.0,
+        nrrr: 1.0,
+    };
+
+    /// The factor for the sway (`force = 'Y'`) or yaw (`'N'`) derivative with `nv` powers of v
+    /// and `nr` powers of r. Derivatives that Kijima does not correct get 1.
+    pub fn for_term(&self, force: char, nv: u8, nr: u8) -> f64 {
+        match (force, nv, nr) {
+            ('Y', 1, 0) => self.yv,
+            ('Y', 0, 1) => self.yr,
+            ('Y', 3, 0) => self.yvvv,
+            ('Y', 2, 1) => self.yvvr,
+            ('Y', 1, 2) => self.yvrr,
+            ('Y', 0, 3) => self.yrrr,
+            ('N', 1, 0) => self.nv,
+            ('N', 0, 1) => self.nr,
+            ('N', 3, 0) => self.nvvv,
+            ('N', 2, 1) => self.nvvr,
+            ('N', 1, 2) => self.nvrr,
+            ('N', 0, 3) => self.nrrr,
+            _ => 1.0,
+        }
+    }
+}
+
+/// What the evaluation found about the box.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Outside {
+    pub depth: bool,
+    pub block_coefficient: bool,
+}
+
+/// Power type, formulas.md section 8: f(n) = 1/(1-h)^n - h, written with ln(1-h) computed once.
+#[inline]
+fn power(ln1mh: f64, h: f64, n: f64) -> f64 {
+    (-n * ln1mh).exp() - h
+}
+
+/// Polynomial type: f = 1 + a1 h + a2 h^2 + a3 h^3.
+#[inline]
+fn poly(h: f64, a1: f64, a2: f64, a3: f64) -> f64 {
+    1.0 + h * (a1 + h * (a2 + h * a3))
+}
+
+/// Evaluate every factor. Pure; no allocation.
+pub fn factors(input: &Input, policy: ValidityPolicy) -> (Factors, Outside) {
+    let mut outside = Outside::default();
+    if !input.depth_m.is_finite() {
+        return (Factors::DEEP, outside);
+    }
+    let h_over_t = input.depth_m / input.draught_m;
+    outside.depth = !H_OVER_T_BOX.contains(h_over_t);
+    outside.block_coefficient = !CB_BOX.contains(input.block_coefficient);
+    let h = (1.0 / H_OVER_T_BOX.apply(h_over_t, policy)).min(H_MAX);
+    let (t, b, l, cb) = (
+        input.draught_m,
+        input.beam_m,
+        input.lpp_m,
+        input.block_coefficient,
+    );
+    // Shape groups, eq 2.16.
+    let bdt = cb * b / t;
+    let dbt = cb * t / b;
+    let cbt = (1.0 - cb) * t / b;
+    let cb1 = 1.0 - cb;
+    let ar = 2.0 * t / l;
+    let cb15 = cb1.powi(5);
+    let ln1mh = (1.0 - h).ln();
+    let f = Factors {
+        yv: power(ln1mh, h, 0.40 * bdt),
+        yr: poly(
+            h,
+            -5.5 * bdt * bdt + 26.0 * bdt - 31.5,
+            37.0 * bdt * bdt - 185.0 * bdt + 230.0,
+            -38.0 * bdt * bdt + 197.0 * bdt - 250.0,
+        ),
+        yvvv: power(ln1mh, h, -0.26 * bdt + 1.74),
+        yvvr: poly(
+            h,
+            2.15e4 * cbt * cbt - 0.48e4 * cbt + 220.0,
+            -4.08e4 * cbt * cbt + 0.75e4 * cbt - 274.0,
+            -9.08e4 * cbt * cbt + 2.55e4 * cbt - 1400.0,
+        ),
+        yvrr: power(ln1mh, h, -0.213 * dbt + 1.8),
+        yrrr: poly(h, FYRRR_C1 * cb15, 1.16e5 * cb15, -1.28e5 * cb15),
+        nv: power(ln1mh, h, 0.425 * bdt),
+        nr: power(ln1mh, h, -7.14 * ar + 1.5),
+        nvvv: poly(
+            h,
+            -0.24e3 * cb1 + 57.0,
+            1.77e3 * cb1 - 413.0,
+            -1.98e3 * cb1 + 467.0,
+        ),
+        nvvr: poly(h, 91.0 * dbt - 25.0, -515.0 * dbt + 144.0, 508.0 * dbt - 143.0),
+        nvrr: poly(h, 40.0 * bdt - 88.0, -295.0 * bdt + 645.0, 312.0 * bdt - 678.0),
+        nrrr: poly(
+            h,
+            -0.196e4 * cbt * cbt + 448.0 * cbt - 25.0,
+            1.222e4 * cbt * cbt - 2720.0 * cbt + 146.0,
+            -1.216e4 * cbt * cbt + 2650.0 * cbt - 137.0,
+        ),
+    };
+    (f, outside)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn thesis(h_over_t: f64) -> Factors {
+        let i = Input {
+            draught_m: 8.7,
+            depth_m: 8.7 * h_over_t,
+            beam_m: 26.0,
+            lpp_m: 120.0,
+            block_coefficient: 0.70,
+        };
+        factors(&i, ValidityPolicy::Extrapolate).0
+    }
+
+    fn close(a: f64, b: f64, rel: f64) -> bool {
+        (a - b).abs() <= rel * b.abs().max(1e-9)
+    }
+
+    /// formulas.md section 14.5, thesis ship table (DERIVED check values, 3-4 digits).
+    #[test]
+    fn thesis_ship_table_14_5() {
+        #[rustfmt::skip]
+        let rows: [(f64, [f64; 10]); 4] = [
+            (3.0, [1.071, 0.998, 1.291, 2.531, 1.101, 0.874, 4.407, 1.479, 1.719, 0.880]),
+            (2.0, [1.286, 1.115, 1.791, 25.94, 1.352, 0.880, 7.125, 1.999, 2.644, 0.945]),
+            (1.5, [1.841, 1.157, 3.055, 73.52, 1.989, 0.999, 5.815, 1.816, 3.008, 1.333]),
+            (1.2, [3.645, 1.007, 7.693, 152.1, 4.085, 1.466, -3.051, 0.264, 2.108, 2.224]),
+        ];
+        for (ht, want) in rows {
+            let f = thesis(ht);
+            let got = [f.yv, f.yr, f.yvvv, f.yvvr, f.nv, f.nr, f.nvvv, f.nvvr, f.nvrr, f.nrrr];
+            for (k, (g, w)) in got.iter().zip(want).enumerate() {
+                assert!(close(*g, w, 2e-3) || (g - w).abs() < 2e-3, "H/T {ht} col {k}: {g} vs {w}");
+            }
+        }
+    }
+
+    /// formulas.md section 14.5, KVLCC2 table.
+    #[test]
+    fn kvlcc2_table_14_5() {
+        let f = |ht: f64| {
+            let i = Input {
+                draught_m: 20.8,
+                depth_m: 20.8 * ht,
+                beam_m: 58.0,
+                lpp_m: 320.0,
+                block_coefficient: 0.81,
+            };
+            factors(&i, ValidityPolicy::Extrapolate).0
+        };
+        for (ht, want) in [
+            (2.0, [1.371, 0.947, 1.445, 0.986]),
+            (1.5, [2.031, 1.172, 2.204, 1.208]),
+            (1.2, [4.214, 1.569, 4.751, 1.952]),
+        ] {
+            let g = f(ht);
+            for (a, b) in [g.yv, g.yr, g.nv, g.nr].iter().zip(want) {
+                assert!(close(*a, b, 2e-3), "H/T {ht}: {a} vs {b}");
+            }
+        }
+        let g = f(1.2);
+        assert!(close(g.yvvv, 7.056, 2e-3));
+        assert!(close(g.nvvr, 0.949, 2e-3));
+        assert!(close(g.nvrr, 3.613, 2e-3));
+    }
+
+    /// formulas.md section 14.5: the real Mariner is outside the regression; fYr changes sign.
+    #[test]
+    fn mariner_fyr_changes_sign() {
+        let i = Input {
+            draught_m: 7.64,
+            depth_m: 7.64 * 1.2,
+            beam_m: 23.17,
+            lpp_m: 160.93,
+            block_coefficient: 0.584,
+        };
+        let (f, out) = factors(&i, ValidityPolicy::Extrapolate);
+        assert!(close(f.yv, 2.725, 2e-3) && close(f.nv, 3.019, 2e-3));
+        assert!(close(f.nr, 3.529, 2e-3));
+        assert!((f.yr - -0.213).abs() < 2e-3, "{}", f.yr);
+        assert!(out.block_coefficient && !out.depth);
+    }
+
+    /// The seed's printed a3 (+38 bdt^2 - 197 bdt - 250) gives fYr = -283.5 at H/T = 1.2
+    /// (formulas.md section 14.5): our corrected form must not.
+    #[test]
+    fn seed_fyr_is_wrong() {
+        let h: f64 = 1.0 / 1.2;
+        let bdt: f64 = 0.70 * 26.0 / 8.7;
+        let seed = poly(
+            h,
+            -5.5 * bdt * bdt + 26.0 * bdt - 31.5,
+            37.0 * bdt * bdt - 185.0 * bdt + 230.0,
+            38.0 * bdt * bdt - 197.0 * bdt - 250.0,
+        );
+        assert!((seed - -283.5).abs() < 0.5, "seed version {seed}");
+        assert!((thesis(1.2).yr - 1.007).abs() < 2e-3);
+    }
+
+    #[test]
+    fn deep_water_gives_one() {
+        let i = Input {
+            draught_m: 8.7,
+            depth_m: f64::INFINITY,
+            beam_m: 26.0,
+            lpp_m: 120.0,
+            block_coefficient: 0.7,
+        };
+        assert_eq!(factors(&i, ValidityPolicy::Clamp).0, Factors::DEEP);
+        // Very deep but finite water tends to 1 continuously.
+        let f = thesis(1e6);
+        for v in [f.yv, f.yr, f.yvvv, f.yvvr, f.nv, f.nr, f.nvvv, f.nvvr, f.nvrr, f.nrrr] {
+            assert!((v - 1.0).abs() < 1e-3, "{v}");
+        }
+    }
+
+    #[test]
+    fn clamp_policy_holds_factors_at_box_edge() {
+        let i = Input {
+            draught_m: 8.7,
+            depth_m: 8.7 * 1.1,
+            beam_m: 26.0,
+            lpp_m: 120.0,
+            block_coefficient: 0.7,
+        };
+        let (clamped, out) = factors(&i, ValidityPolicy::Clamp);
+        assert!(out.depth);
+        assert_eq!(clamped, thesis(1.2));
+        let (extra, _) = factors(&i, ValidityPolicy::Extrapolate);
+        assert!(extra.yv > clamped.yv);
+    }
+}

@@ -1,0 +1,229 @@
+//! One vessel: a ship model, its state and actuators, and what it feels of the water.
+//!
+//! A step (design.md, "One step of the world", for one vessel):
+//! 1. sense: squat from the Barrass open-water term gives Teff = T + sinkage (eq 2.16); the
+//!    Kijima factors and the surge-resistance factor are evaluated from Teff and the local depth
+//!    and folded into the per-step coefficients. This happens once per step, not once per RK4
+//!    stage: the water a vessel sees does not change within 0.1 s.
+//! 2. actuators: the rudder (eq 2.11 corrected) and the engine order, explicit Euler.
+//! 3. integrate: RK4 (or Euler) of the rigid-body state with rudder angle, rpm, coefficients and
+//!    external (interaction) forces held for the step.
+//! 4. check: NaN, runaway speed or yaw rate stop the vessel with an error naming it.
+//!
+//! Choice: the effective draught takes Barrass's maximum squat, Teff = T + delta_max (the
+//! conservative reading; the full squat family with mean sinkage and trim is a later issue).
+
+use std::sync::Arc;
+
+use super::engine;
+use super::integrator::{Integrator, StateVec};
+use super::model::{Forces, Ship};
+use super::polynomial::StepCoefficients;
+use super::shallow::{kijima, surge};
+use crate::error::Divergence;
+use crate::interaction::squat::barrass;
+use crate::validity::{Model, ValidityPolicy, ValidityTally};
+
+/// What a vessel sees of the water this step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sensed {
+    /// Local depth, m (infinite: deep water).
+    pub depth: f64,
+    /// Maximum squat, m.
+    pub squat: f64,
+    /// Effective draught T + squat, m.
+    pub teff: f64,
+    pub factors: kijima::Factors,
+    pub surge_factor: f64,
+}
+
+#[derive(Debug, Clone)]
+pub struct Vessel {
+    pub name: String,
+    pub ship: Arc<Ship>,
+    /// [x north, y east, psi, u, v, r].
+    pub state: StateVec,
+    /// Actual and ordered rudder angle, rad (positive turns to starboard).
+    pub rudder: f64,
+    pub rudder_order: f64,
+    /// Actual and ordered propeller revolutions, rev/s.
+    pub rps: f64,
+    pub rps_order: f64,
+    pub time: f64,
+    pub sensed: Sensed,
+    /// External forces (X, Y, N) held through the step: interaction models add here.
+    pub external: [f64; 3],
+    pub coefficients: StepCoefficients,
+    pub validity: ValidityTally,
+    pub policy: ValidityPolicy,
+}
+
+impl Vessel {
+    /// A vessel at rest at the origin, heading north, in water of `depth` m (infinite: deep).
+    pub fn new(name: impl Into<String>, ship: Arc<Ship>, depth: f64, policy: ValidityPolicy) -> Self {
+        let coefficients = ship.new_step_coefficients();
+        let mut v = Self {
+            name: name.into(),
+            state: [0.0; 6],
+            rudder: 0.0,
+            rudder_order: 0.0,
+            rps: 0.0,
+            rps_order: 0.0,
+            time: 0.0,
+            sensed: Sensed {
+                depth,
+                squat: 0.0,
+                teff: ship.draught,
+                factors: kijima::Factors::DEEP,
+                surge_factor: 1.0,
+            },
+            external: [0.0; 3],
+            coefficients,
+            validity: ValidityTally::default(),
+            policy,
+            ship,
+        };
+        v.sense(0.0);
+        v
+    }
+
+    pub fn speed(&self) -> f64 {
+        (self.state[3] * self.state[3] + self.state[4] * self.state[4]).sqrt()
+    }
+
+    /// Stage 1: sense the water and fold it into this step's coefficients. `dt` is the time
+    /// counted as spent outside a validity box if a model is.
+    pub fn sense(&mut self, dt: f64) {
+        let s = &self.ship;
+        let depth = self.sensed.depth;
+        let sq = barrass::open_water(&barrass::Input {
+            speed_m_s: self.speed(),
+            block_coefficient: s.block_coefficient,
+            beam_m: s.beam,
+            draught_m: s.draught,
+            depth_m: depth,
+        });
+        if sq.outside_depth {
+            self.validity.note(Model::BarrassSquat, "h_over_t", dt);
+        } else if sq.outside_cb {
+            self.validity.note(Model::BarrassSquat, "block_coefficient", dt);
+        }
+        let teff = s.draught + sq.max_squat_m;
+        let (factors, out) = kijima::factors(
+            &kijima::Input {
+                draught_m: teff,
+                depth_m: depth,
+                beam_m: s.beam,
+                lpp_m: s.lpp,
+                block_coefficient: s.block_coefficient,
+            },
+            self.policy,
+        );
+        if out.depth {
+            self.validity.note(Model::KijimaShallowWater, "h_over_t", dt);
+        } else if out.block_coefficient && depth.is_finite() {
+            self.validity
+                .note(Model::KijimaShallowWater, "block_coefficient", dt);
+        }
+        let (surge_factor, surge_out) =
+            surge::resistance_factor(depth, sq.max_squat_m, s.draught, s.beam, self.policy);
+        if surge_out {
+            self.validity
+                .note(Model::ShallowSurgeResistance, "ukc_over_draught", dt);
+        }
+        s.update_coefficients(
+            &factors,
+            s.trim / s.draught,
+            surge_factor,
+            &mut self.coefficients,
+        );
+        self.sensed = Sensed {
+            depth,
+            squat: sq.max_squat_m,
+            teff,
+            factors,
+            surge_factor,
+        };
+    }
+
+    /// Forces at the current state, by source.
+    pub fn forces(&self) -> Forces {
+        let [_, _, _, u, v, r] = self.state;
+        self.ship
+            .forces(&self.coefficients, u, v, r, self.rudder, self.rps)
+            .0
+    }
+
+    /// Stages 2-4 after `sense`: actuators, integration, divergence check.
+    pub fn advance(&mut self, dt: f64, integrator: Integrator) -> Result<(), Divergence> {
+        let ship = &*self.ship;
+        self.rudder = ship.rudder.step(self.rudder_order, self.rudder, dt);
+        self.rps = engine::step_rps(self.rps, self.rps_order, ship.rps_rate, dt)
+            .clamp(-ship.max_rps, ship.max_rps);
+        let (delta, n, ext, c) = (self.rudder, self.rps, self.external, &self.coefficients);
+        let mut outside = false;
+        let next = integrator.step(&self.state, dt, |x| {
+            let [_, _, psi, u, v, r] = *x;
+            let (f, out) = ship.forces(c, u, v, r, delta, n);
+            outside |= out;
+            let mut t = f.total();
+            t[0] += ext[0];
+            t[1] += ext[1];
+            t[2] += ext[2];
+            let a = ship.accelerations(t);
+            let (s, co) = psi.sin_cos();
+            [u * co - v * s, u * s + v * co, r, a[0], a[1], a[2]]
+        });
+        if outside {
+            self.validity.note(Model::MmgPropellerQuadrant, "quadrant", dt);
+        }
+        self.time += dt;
+        self.check(&next)?;
+        self.state = next;
+        Ok(())
+    }
+
+    /// One whole step for a vessel on its own: sense, actuators, integrate, check.
+    pub fn step(&mut self, dt: f64, integrator: Integrator) -> Result<(), Divergence> {
+        self.sense(dt);
+        self.advance(dt, integrator)
+    }
+
+    fn check(&self, x: &StateVec) -> Result<(), Divergence> {
+        let ship = &self.ship;
+        let v_ref = ship.design_speed.max(1.0);
+        let speed = (x[3] * x[3] + x[4] * x[4]).sqrt();
+        let reason = if x.iter().any(|v| !v.is_finite()) {
+            Some("a state variable is not finite".to_string())
+        } else if speed > 3.0 * v_ref + 5.0 {
+            Some(format!("runaway speed {speed:.2} m/s"))
+        } else if x[5].abs() > 20.0 * v_ref / ship.lpp {
+            Some(format!("runaway yaw rate {:.4} rad/s", x[5]))
+        } else {
+            None
+        };
+        match reason {
+            None => Ok(()),
+            Some(reason) => Err(Divergence {
+                vessel: self.name.clone(),
+                time_s: self.time,
+                reason,
+                state: format!(
+                    "x = {:.2} m, y = {:.2} m, psi = {:.4} rad, u = {:.4} m/s, v = {:.4} m/s, r = {:.5} rad/s, rudder = {:.4} rad, n = {:.4} rps",
+                    x[0], x[1], x[2], x[3], x[4], x[5], self.rudder, self.rps
+                ),
+            }),
+        }
+    }
+
+    /// The rpm (rev/s) that holds `speed` straight ahead in this vessel's water, or None.
+    pub fn self_propulsion_rps(&mut self, speed: f64) -> Option<f64> {
+        let saved = self.state;
+        self.state = [saved[0], saved[1], saved[2], speed, 0.0, 0.0];
+        self.sense(0.0);
+        let n = super::calibration::self_propulsion_rps(&self.ship, &self.coefficients, speed);
+        self.state = saved;
+        self.sense(0.0);
+        n
+    }
+}

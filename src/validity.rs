@@ -1,0 +1,145 @@
+//! Validity boxes of empirical models, the run's policy outside them, and the tally of
+//! evaluations outside the box (design.md, "Empirical models and their limits").
+//!
+//! Every regression declares the input ranges it was fitted on as a [`ValidityBox`]. When an
+//! input leaves its box the model follows the [`ValidityPolicy`]: `Clamp` (the default) evaluates
+//! the model at the nearest point of the box, `Extrapolate` evaluates it where it is. Either way
+//! the exceedance is counted in a [`ValidityTally`], per model, with the simulated time spent
+//! outside, and reported in every run summary.
+
+use serde::{Deserialize, Serialize};
+
+/// What a model does with inputs outside its fitted box.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ValidityPolicy {
+    /// Evaluate at the nearest point of the box (the default).
+    #[default]
+    Clamp,
+    /// Evaluate the regression where the input is.
+    Extrapolate,
+}
+
+/// One fitted input range.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Range {
+    pub input: &'static str,
+    pub lo: f64,
+    pub hi: f64,
+}
+
+impl Range {
+    pub const fn new(input: &'static str, lo: f64, hi: f64) -> Self {
+        Self { input, lo, hi }
+    }
+    pub fn contains(&self, v: f64) -> bool {
+        v >= self.lo && v <= self.hi
+    }
+    /// Apply the policy to a value: clamp it into the range, or leave it.
+    pub fn apply(&self, v: f64, policy: ValidityPolicy) -> f64 {
+        match policy {
+            ValidityPolicy::Clamp => v.clamp(self.lo, self.hi),
+            ValidityPolicy::Extrapolate => v,
+        }
+    }
+}
+
+/// The models that declare a validity box. Each has one slot in the tally, so that counting
+/// inside a step never allocates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Model {
+    /// Kijima et al. (1990) shallow-water factors on hull derivatives (formulas.md section 8).
+    KijimaShallowWater,
+    /// Rotteveel (2013) shallow-water surge resistance factor (formulas.md section 9).
+    ShallowSurgeResistance,
+    /// Barrass open-water squat (formulas.md section 10.1).
+    BarrassSquat,
+    /// MMG propeller outside its first-quadrant open-water curve.
+    MmgPropellerQuadrant,
+}
+
+impl Model {
+    pub const ALL: [Model; 4] = [
+        Model::KijimaShallowWater,
+        Model::ShallowSurgeResistance,
+        Model::BarrassSquat,
+        Model::MmgPropellerQuadrant,
+    ];
+    pub fn name(self) -> &'static str {
+        match self {
+            Model::KijimaShallowWater => "kijima_shallow_water",
+            Model::ShallowSurgeResistance => "rotteveel_surge_resistance",
+            Model::BarrassSquat => "barrass_squat",
+            Model::MmgPropellerQuadrant => "mmg_propeller_first_quadrant",
+        }
+    }
+    fn slot(self) -> usize {
+        self as usize
+    }
+}
+
+/// Evaluations outside the box, per model.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Exceedance {
+    /// Steps in which the model was evaluated outside its box.
+    pub steps: u64,
+    /// Simulated time spent outside, s.
+    pub time_s: f64,
+    /// The first input found outside, for the report.
+    pub first_input: Option<&'static str>,
+}
+
+/// Per-vessel tally of exceedances, with a fixed slot per model.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ValidityTally {
+    slots: [Exceedance; Model::ALL.len()],
+}
+
+impl ValidityTally {
+    /// Note that `model` was evaluated outside its box (on `input`) for one step of `dt` s.
+    pub fn note(&mut self, model: Model, input: &'static str, dt: f64) {
+        let e = &mut self.slots[model.slot()];
+        e.steps += 1;
+        e.time_s += dt;
+        e.first_input.get_or_insert(input);
+    }
+    pub fn get(&self, model: Model) -> Exceedance {
+        self.slots[model.slot()]
+    }
+    /// The models with at least one exceedance, in a fixed order.
+    pub fn exceeded(&self) -> impl Iterator<Item = (Model, Exceedance)> + '_ {
+        Model::ALL
+            .iter()
+            .map(|&m| (m, self.get(m)))
+            .filter(|(_, e)| e.steps > 0)
+    }
+    pub fn is_clean(&self) -> bool {
+        self.exceeded().next().is_none()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn clamp_and_extrapolate() {
+        let r = Range::new("h_over_t", 1.2, 2.0);
+        assert_eq!(r.apply(1.1, ValidityPolicy::Clamp), 1.2);
+        assert_eq!(r.apply(1.1, ValidityPolicy::Extrapolate), 1.1);
+        assert!(!r.contains(1.1) && r.contains(1.5));
+    }
+
+    #[test]
+    fn tally_counts_steps_and_time() {
+        let mut t = ValidityTally::default();
+        assert!(t.is_clean());
+        t.note(Model::BarrassSquat, "h_over_t", 0.1);
+        t.note(Model::BarrassSquat, "speed", 0.1);
+        let e = t.get(Model::BarrassSquat);
+        assert_eq!(e.steps, 2);
+        assert!((e.time_s - 0.2).abs() < 1e-12);
+        assert_eq!(e.first_input, Some("h_over_t"));
+        assert_eq!(t.exceeded().count(), 1);
+    }
+}
