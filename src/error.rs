@@ -28,6 +28,7 @@ impl fmt::Display for InputError {
 }
 
 impl std::error::Error for InputError {}
+impl std::error::Error for Divergence {}
 
 impl InputError {
     pub fn new(
@@ -66,10 +67,10 @@ impl fmt::Display for Divergence {
 
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
-    #[error("{0}")]
+    #[error(transparent)]
     Input(#[from] InputError),
-    #[error("{0}")]
-    Diverged(Divergence),
+    #[error(transparent)]
+    Diverged(#[from] Divergence),
     #[error("{context}: {source}")]
     Io {
         context: String,

@@ -1,1 +1,283 @@
-fn main() {}
+//! The `narrows` command line: a thin layer that parses flags, calls the library and prints.
+//! Exit codes: 0 success, 1 a run failed (for example a vessel diverged), 2 bad input.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::Context;
+use clap::{Parser, Subcommand, ValueEnum};
+
+use narrows::manoeuvre::report::Report;
+use narrows::manoeuvre::{self, Setup, check_depth};
+use narrows::record::csv::{write_atomic, write_track};
+use narrows::scenario::Scenario;
+use narrows::ship::shallow::kijima::FactorSet;
+use narrows::ship::{Integrator, ModelOptions, library};
+use narrows::units::{kn_to_ms, ms_to_kn, rps_to_rpm};
+use narrows::validity::ValidityPolicy;
+use narrows::{Error, InputError};
+
+#[derive(Parser)]
+#[command(name = "narrows", version, about = "Ship traffic in shallow, confined water")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// List the bundled ships, or export one as a template ship file.
+    Ships {
+        /// Write this bundled ship's TOML file (to --output, or standard output).
+        #[arg(long, value_name = "NAME")]
+        export: Option<String>,
+        #[arg(long, short, value_name = "FILE", requires = "export")]
+        output: Option<PathBuf>,
+    },
+    /// Run an IMO standard manoeuvre with one ship.
+    Manoeuvre(ManoeuvreArgs),
+    /// Run a scenario file; with no argument, the bundled default (thesis Fig 4.3).
+    Run {
+        scenario: Option<PathBuf>,
+        /// Directory for the tracks (default: out/<scenario name>).
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+        /// Print the results as JSON instead of tables.
+        #[arg(long)]
+        json: bool,
+    },
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Kind {
+    Turning,
+    Zigzag,
+    InitialTurning,
+    Stopping,
+}
+
+#[derive(clap::Args)]
+struct ManoeuvreArgs {
+    kind: Kind,
+    /// A bundled ship name (`narrows ships`) or a ship TOML file.
+    #[arg(long)]
+    ship: String,
+    /// Rudder angle, deg, positive to starboard (default 35 turning, 10 zig-zag and initial turning).
+    #[arg(long, allow_negative_numbers = true)]
+    rudder_deg: Option<f64>,
+    /// Zig-zag heading check, deg (default: the rudder angle).
+    #[arg(long)]
+    heading_check_deg: Option<f64>,
+    /// Approach speed, knots (default: the ship's design speed).
+    #[arg(long)]
+    speed_kn: Option<f64>,
+    /// Water depth, m (default: deep water).
+    #[arg(long, conflicts_with = "h_over_t")]
+    depth_m: Option<f64>,
+    /// Water depth as a multiple of the draught.
+    #[arg(long)]
+    h_over_t: Option<f64>,
+    /// Time step, s.
+    #[arg(long, default_value_t = 0.1)]
+    dt: f64,
+    #[arg(long, value_enum, default_value_t = Integrator::Rk4)]
+    integrator: Integrator,
+    /// What empirical models do outside their fitted range.
+    #[arg(long, value_enum, default_value_t = Policy::Clamp)]
+    validity: Policy,
+    /// Which Kijima shallow-water factors apply.
+    #[arg(long, value_enum, default_value_t = FactorSet::Full)]
+    shallow_factors: FactorSet,
+    /// Stopping: the astern rpm order (default: minus the design rpm).
+    #[arg(long, allow_negative_numbers = true)]
+    astern_rpm: Option<f64>,
+    /// Print every metric as JSON, units in the keys.
+    #[arg(long)]
+    json: bool,
+    /// Write the track to this CSV file.
+    #[arg(long, value_name = "TRACK.csv")]
+    track: Option<PathBuf>,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum Policy {
+    Clamp,
+    Extrapolate,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            let bad_input = e
+                .chain()
+                .any(|c| c.is::<InputError>() || matches!(c.downcast_ref::<Error>(), Some(Error::Input(_))));
+            eprintln!("error: {e:#}");
+            ExitCode::from(if bad_input { 2 } else { 1 })
+        }
+    }
+}
+
+fn run(cli: Cli) -> anyhow::Result<()> {
+    match cli.command {
+        Command::Ships { export, output } => ships(export, output),
+        Command::Manoeuvre(a) => manoeuvre_cmd(a),
+        Command::Run { scenario, out, json } => run_scenario(scenario, out, json),
+    }
+}
+
+fn ships(export: Option<String>, output: Option<PathBuf>) -> anyhow::Result<()> {
+    if let Some(name) = export {
+        let text = library::bundled_text(&name).ok_or_else(|| {
+            InputError::new(
+                "--export",
+                "NAME",
+                format!("'{name}' is not a bundled ship"),
+                format!("use one of: {}", library::names().join(", ")),
+            )
+        })?;
+        match output {
+            Some(p) => {
+                write_atomic(&p, text.as_bytes())?;
+                eprintln!("wrote {}", p.display());
+            }
+            None => print!("{text}"),
+        }
+        return Ok(());
+    }
+    println!(
+        "{:<9} {:<10} {:>8} {:>7} {:>6} {:>6} {:>8} {:>8}  description",
+        "name", "model", "L_m", "B_m", "T_m", "Cb", "V_kn", "rpm"
+    );
+    for name in library::names() {
+        let s = library::load(name)?;
+        println!(
+            "{:<9} {:<10} {:>8.2} {:>7.2} {:>6.2} {:>6.3} {:>8.2} {:>8.1}  {}",
+            name,
+            s.model_kind(),
+            s.lpp,
+            s.beam,
+            s.draught,
+            s.block_coefficient,
+            ms_to_kn(s.design_speed),
+            rps_to_rpm(s.design_rps),
+            s.description
+        );
+    }
+    Ok(())
+}
+
+fn manoeuvre_cmd(a: ManoeuvreArgs) -> anyhow::Result<()> {
+    let ship = library::load(&a.ship)?;
+    let depth = match (a.depth_m, a.h_over_t) {
+        (Some(h), _) => h,
+        (None, Some(r)) => {
+            if !(r.is_finite() && r > 0.0) {
+                return Err(InputError::new(
+                    "--h-over-t",
+                    "h_over_t",
+                    format!("{r} is not a depth-to-draught ratio"),
+                    "give a number above 1 (1.2 is a typical shallow channel)",
+                )
+                .into());
+            }
+            r * ship.draught
+        }
+        (None, None) => f64::INFINITY,
+    };
+    let depth_flag = if a.h_over_t.is_some() { "--h-over-t" } else { "--depth-m" };
+    check_depth(depth, ship.draught, depth_flag)?;
+    let setup = Setup {
+        depth_m: depth,
+        speed_m_s: a.speed_kn.map_or(ship.design_speed, kn_to_ms),
+        dt_s: a.dt,
+        integrator: a.integrator,
+        options: ModelOptions {
+            validity: match a.validity {
+                Policy::Clamp => ValidityPolicy::Clamp,
+                Policy::Extrapolate => ValidityPolicy::Extrapolate,
+            },
+            shallow_factors: a.shallow_factors,
+        },
+        ship,
+    };
+    setup.validate(depth_flag, "--speed-kn", "--dt")?;
+    if let Some(r) = a.rudder_deg
+        && !(r.is_finite() && r.abs() <= setup.ship.rudder.max.to_degrees() + 1e-9)
+    {
+        return Err(InputError::new(
+            "--rudder-deg",
+            "rudder_deg",
+            format!("{r} deg is beyond the ship's rudder limit of {:.1} deg", setup.ship.rudder.max.to_degrees()),
+            "give an angle within the limit (positive to starboard)",
+        )
+        .into());
+    }
+    let src = "--speed-kn";
+    let report = match a.kind {
+        Kind::Turning => Report::Turning(manoeuvre::turning::run(&setup, a.rudder_deg.unwrap_or(35.0), src)?),
+        Kind::Zigzag => {
+            let r = a.rudder_deg.unwrap_or(10.0);
+            Report::Zigzag(manoeuvre::zigzag::run(&setup, r, a.heading_check_deg.unwrap_or(r.abs()), src)?)
+        }
+        Kind::InitialTurning => {
+            Report::InitialTurning(manoeuvre::initial_turning::run(&setup, a.rudder_deg.unwrap_or(10.0), src)?)
+        }
+        Kind::Stopping => Report::Stopping(manoeuvre::stopping::run(&setup, a.astern_rpm, src)?),
+    };
+    if let Some(p) = &a.track {
+        write_track(p, report.track()).with_context(|| format!("writing the track {}", p.display()))?;
+    }
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&report.to_json())?);
+    } else {
+        print!("{}", report.table());
+        if let Some(p) = &a.track {
+            println!("track: {}", p.display());
+        }
+    }
+    Ok(())
+}
+
+fn run_scenario(path: Option<PathBuf>, out: Option<PathBuf>, json: bool) -> anyhow::Result<()> {
+    let scenario = match &path {
+        Some(p) => Scenario::load(p)?,
+        None => Scenario::default_bundled(),
+    };
+    let name = scenario.file.scenario.name.clone();
+    let dir = out.unwrap_or_else(|| PathBuf::from("out").join(&name));
+    let results = scenario.run()?;
+    let mut summary = Vec::with_capacity(results.len());
+    for (case, report) in &results {
+        let p = dir.join(format!("{case}.csv"));
+        write_track(&p, report.track())?;
+        summary.push(serde_json::json!({ "case": case, "track_csv": p.display().to_string(), "result": report.to_json() }));
+    }
+    if json {
+        println!("{}", serde_json::to_string_pretty(&serde_json::json!({ "scenario": name, "cases": summary }))?);
+        return Ok(());
+    }
+    println!("scenario {name}: {}\n", scenario.file.scenario.description);
+    for (case, report) in &results {
+        println!("== {case}");
+        print!("{}", report.table());
+        println!("track: {}\n", dir.join(format!("{case}.csv")).display());
+    }
+    // Side-by-side tactical diameters when the scenario compares turning circles.
+    let turns: Vec<_> = results
+        .iter()
+        .filter_map(|(c, r)| match r {
+            Report::Turning(t) => Some((c, t)),
+            _ => None,
+        })
+        .collect();
+    if turns.len() >= 2 {
+        let base = turns[0].1.tactical_diameter_m;
+        println!("tactical diameter relative to '{}':", turns[0].0);
+        for (c, t) in &turns {
+            println!("  {:<24} {:>9.1} m  {:>6.2} L  ratio {:.3}", c, t.tactical_diameter_m, t.tactical_diameter_l, t.tactical_diameter_m / base);
+        }
+    }
+    Ok(())
+}

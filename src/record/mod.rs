@@ -1,0 +1,4 @@
+//! Tabular outputs. Files are written to a temporary sibling and renamed into place, so that an
+//! interrupted or failed run leaves nothing half-written.
+
+pub mod csv;

@@ -1,0 +1,235 @@
+//! Scenario files (TOML): one format for every run (design.md, "Scenarios").
+//!
+//! This first version holds what a single-vessel study needs: the simulation settings and a
+//! list of standard manoeuvres, each with its ship, water and orders. Later issues add
+//! fairways, traffic and interaction models to the same format. Unknown keys are errors; the
+//! defaults are written down here, in one place:
+//! - `dt_s = 0.1`, `integrator = "rk4"`, `validity_policy = "clamp"`,
+//!   `shallow_water_factors = "full"`;
+//! - a manoeuvre's speed is its ship's design speed, its water deep, its rudder 35 deg
+//!   (turning), 10 deg (initial turning, 10/10 zig-zag).
+//!
+//! ```toml
+//! [scenario]
+//! name = "thesis-fig-4-3"
+//! dt_s = 0.05
+//!
+//! [[manoeuvre]]
+//! name = "deep"
+//! kind = "turning"
+//! ship = "thesis"       # a bundled name, or a path relative to the scenario file
+//! rudder_deg = 20.0
+//!
+//! [[manoeuvre]]
+//! name = "shallow"
+//! kind = "turning"
+//! ship = "thesis"
+//! rudder_deg = 20.0
+//! h_over_t = 1.2
+//! ```
+
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Checker, Error, InputError};
+use crate::manoeuvre::report::Report;
+use crate::manoeuvre::{self, Setup};
+use crate::ship::shallow::kijima::FactorSet;
+use crate::ship::{Integrator, ModelOptions, library};
+use crate::units::kn_to_ms;
+use crate::validity::ValidityPolicy;
+
+/// The bundled default scenario: thesis Fig 4.3, the 20 deg turning circle of the thesis ship
+/// in deep water and at H/T = 1.2.
+pub const DEFAULT_NAME: &str = "fairways/thesis-channel/scenarios/fig-4-3-turning.toml";
+pub const DEFAULT_TEXT: &str = include_str!("../../fairways/thesis-channel/scenarios/fig-4-3-turning.toml");
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioFile {
+    pub scenario: Settings,
+    #[serde(default, rename = "manoeuvre")]
+    pub manoeuvres: Vec<ManoeuvreSpec>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Settings {
+    pub name: String,
+    #[serde(default)]
+    pub description: String,
+    #[serde(default = "default_dt")]
+    pub dt_s: f64,
+    #[serde(default)]
+    pub integrator: Integrator,
+    #[serde(default)]
+    pub validity_policy: ValidityPolicy,
+    #[serde(default)]
+    pub shallow_water_factors: FactorSet,
+}
+
+fn default_dt() -> f64 {
+    0.1
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Kind {
+    Turning,
+    Zigzag,
+    InitialTurning,
+    Stopping,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ManoeuvreSpec {
+    pub name: String,
+    pub kind: Kind,
+    pub ship: String,
+    #[serde(default)]
+    pub rudder_deg: Option<f64>,
+    /// Zig-zag heading check, deg (default: the rudder angle).
+    #[serde(default)]
+    pub heading_check_deg: Option<f64>,
+    #[serde(default)]
+    pub speed_kn: Option<f64>,
+    #[serde(default)]
+    pub depth_m: Option<f64>,
+    #[serde(default)]
+    pub h_over_t: Option<f64>,
+    #[serde(default)]
+    pub astern_rpm: Option<f64>,
+}
+
+/// A loaded scenario: the file and the directory its relative paths start from.
+#[derive(Debug, Clone)]
+pub struct Scenario {
+    pub file: ScenarioFile,
+    pub source: String,
+    pub base_dir: PathBuf,
+}
+
+impl Scenario {
+    pub fn parse(text: &str, source: &str, base_dir: &Path) -> Result<Self, InputError> {
+        let file: ScenarioFile = toml::from_str(text).map_err(|e| {
+            InputError::new(
+                source,
+                "",
+                e.message().split_whitespace().collect::<Vec<_>>().join(" "),
+                "correct the key or value; the README's \"Scenario files\" lists every key",
+            )
+        })?;
+        let c = Checker { source };
+        c.within("scenario.dt_s", file.scenario.dt_s, 1e-4, 5.0)?;
+        if file.manoeuvres.is_empty() {
+            return Err(InputError::new(
+                source,
+                "manoeuvre",
+                "the scenario has nothing to run",
+                "add at least one [[manoeuvre]] table",
+            ));
+        }
+        for (i, m) in file.manoeuvres.iter().enumerate() {
+            let f = |k: &str| format!("manoeuvre[{i}].{k}");
+            if let Some(v) = m.rudder_deg {
+                c.within(&f("rudder_deg"), v, -90.0, 90.0)?;
+            }
+            if let Some(v) = m.heading_check_deg {
+                c.within(&f("heading_check_deg"), v, 0.1, 90.0)?;
+            }
+            if let Some(v) = m.speed_kn {
+                c.positive(&f("speed_kn"), v)?;
+            }
+            if let Some(v) = m.depth_m {
+                c.positive(&f("depth_m"), v)?;
+            }
+            if let Some(v) = m.h_over_t {
+                c.positive(&f("h_over_t"), v)?;
+            }
+            if let Some(v) = m.astern_rpm {
+                c.finite(&f("astern_rpm"), v)?;
+            }
+            if m.depth_m.is_some() && m.h_over_t.is_some() {
+                return Err(InputError::new(
+                    source,
+                    f("depth_m"),
+                    "both depth_m and h_over_t are given",
+                    "give one of them (or neither, for deep water)",
+                ));
+            }
+        }
+        Ok(Self {
+            file,
+            source: source.to_string(),
+            base_dir: base_dir.to_path_buf(),
+        })
+    }
+
+    /// The bundled default scenario.
+    pub fn default_bundled() -> Self {
+        Self::parse(DEFAULT_TEXT, DEFAULT_NAME, Path::new(".")).expect("the bundled default scenario is valid")
+    }
+
+    pub fn load(path: &Path) -> Result<Self, InputError> {
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            InputError::new(
+                path.display().to_string(),
+                "",
+                format!("cannot be read: {e}"),
+                "give the path of a scenario TOML file",
+            )
+        })?;
+        let base = path.parent().unwrap_or(Path::new("."));
+        Self::parse(&text, &path.display().to_string(), base)
+    }
+
+    /// Run every manoeuvre in order.
+    pub fn run(&self) -> Result<Vec<(String, Report)>, Error> {
+        let s = &self.file.scenario;
+        let mut out = Vec::with_capacity(self.file.manoeuvres.len());
+        for (i, m) in self.file.manoeuvres.iter().enumerate() {
+            let field = |k: &str| format!("{} manoeuvre[{i}].{k}", self.source);
+            let ship_ref = if library::bundled_text(&m.ship).is_some() {
+                m.ship.clone()
+            } else {
+                self.base_dir.join(&m.ship).display().to_string()
+            };
+            let ship = library::load(&ship_ref)?;
+            let depth = match (m.depth_m, m.h_over_t) {
+                (Some(h), _) => h,
+                (None, Some(r)) => r * ship.draught,
+                (None, None) => f64::INFINITY,
+            };
+            let setup = Setup {
+                depth_m: depth,
+                speed_m_s: m.speed_kn.map_or(ship.design_speed, kn_to_ms),
+                dt_s: s.dt_s,
+                integrator: s.integrator,
+                options: ModelOptions {
+                    validity: s.validity_policy,
+                    shallow_factors: s.shallow_water_factors,
+                },
+                ship,
+            };
+            setup.validate(&field("depth_m"), &field("speed_kn"), &field("dt_s"))?;
+            let src = field("speed_kn");
+            let report = match m.kind {
+                Kind::Turning => Report::Turning(manoeuvre::turning::run(&setup, m.rudder_deg.unwrap_or(35.0), &src)?),
+                Kind::Zigzag => {
+                    let a = m.rudder_deg.unwrap_or(10.0);
+                    Report::Zigzag(manoeuvre::zigzag::run(&setup, a, m.heading_check_deg.unwrap_or(a.abs()), &src)?)
+                }
+                Kind::InitialTurning => Report::InitialTurning(manoeuvre::initial_turning::run(
+                    &setup,
+                    m.rudder_deg.unwrap_or(10.0),
+                    &src,
+                )?),
+                Kind::Stopping => Report::Stopping(manoeuvre::stopping::run(&setup, m.astern_rpm, &src)?),
+            };
+            out.push((m.name.clone(), report));
+        }
+        Ok(out)
+    }
+}

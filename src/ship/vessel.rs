@@ -24,6 +24,15 @@ use crate::error::Divergence;
 use crate::interaction::squat::barrass;
 use crate::validity::{Model, ValidityPolicy, ValidityTally};
 
+/// The model choices a vessel is run with.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+pub struct ModelOptions {
+    /// What empirical models do outside their fitted box (default clamp).
+    pub validity: ValidityPolicy,
+    /// Which Kijima shallow-water factors apply (default full).
+    pub shallow_factors: kijima::FactorSet,
+}
+
 /// What a vessel sees of the water this step.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sensed {
@@ -55,12 +64,12 @@ pub struct Vessel {
     pub external: [f64; 3],
     pub coefficients: StepCoefficients,
     pub validity: ValidityTally,
-    pub policy: ValidityPolicy,
+    pub options: ModelOptions,
 }
 
 impl Vessel {
     /// A vessel at rest at the origin, heading north, in water of `depth` m (infinite: deep).
-    pub fn new(name: impl Into<String>, ship: Arc<Ship>, depth: f64, policy: ValidityPolicy) -> Self {
+    pub fn new(name: impl Into<String>, ship: Arc<Ship>, depth: f64, options: ModelOptions) -> Self {
         let coefficients = ship.new_step_coefficients();
         let mut v = Self {
             name: name.into(),
@@ -80,7 +89,7 @@ impl Vessel {
             external: [0.0; 3],
             coefficients,
             validity: ValidityTally::default(),
-            policy,
+            options,
             ship,
         };
         v.sense(0.0);
@@ -117,7 +126,8 @@ impl Vessel {
                 lpp_m: s.lpp,
                 block_coefficient: s.block_coefficient,
             },
-            self.policy,
+            self.options.validity,
+            self.options.shallow_factors,
         );
         if out.depth {
             self.validity.note(Model::KijimaShallowWater, "h_over_t", dt);
@@ -126,7 +136,7 @@ impl Vessel {
                 .note(Model::KijimaShallowWater, "block_coefficient", dt);
         }
         let (surge_factor, surge_out) =
-            surge::resistance_factor(depth, sq.max_squat_m, s.draught, s.beam, self.policy);
+            surge::resistance_factor(depth, sq.max_squat_m, s.draught, s.beam, self.options.validity);
         if surge_out {
             self.validity
                 .note(Model::ShallowSurgeResistance, "ukc_over_draught", dt);

@@ -28,6 +28,19 @@ use crate::validity::{Range, ValidityPolicy};
 pub const H_OVER_T_BOX: Range = Range::new("h_over_t", 1.2, f64::INFINITY);
 /// Block-coefficient box of the nonlinear polynomial factors.
 pub const CB_BOX: Range = Range::new("block_coefficient", 0.70, 0.85);
+/// Which factors are applied (formulas.md section 8 warns that the nonlinear polynomial factors
+/// take extreme values outside the tanker hulls of the regression base; `Linear` is its
+/// alternative).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "snake_case")]
+pub enum FactorSet {
+    /// Every factor, as the thesis applies them (Fig 4.3) plus fYvvv: the default.
+    #[default]
+    Full,
+    /// Only the factors on the linear derivatives Y'v, Y'r, N'v, N'r; the rest are 1.
+    Linear,
+}
+
 /// Hard limit on T/H, whatever the policy: the power-type factors are singular at 1.
 pub const H_MAX: f64 = 0.95;
 /// First coefficient of fYrrr, as the thesis prints it.
@@ -119,7 +132,7 @@ fn poly(h: f64, a1: f64, a2: f64, a3: f64) -> f64 {
 }
 
 /// Evaluate every factor. Pure; no allocation.
-pub fn factors(input: &Input, policy: ValidityPolicy) -> (Factors, Outside) {
+pub fn factors(input: &Input, policy: ValidityPolicy, set: FactorSet) -> (Factors, Outside) {
     let mut outside = Outside::default();
     if !input.depth_m.is_finite() {
         return (Factors::DEEP, outside);
@@ -176,6 +189,16 @@ pub fn factors(input: &Input, policy: ValidityPolicy) -> (Factors, Outside) {
             -1.216e4 * cbt * cbt + 2650.0 * cbt - 137.0,
         ),
     };
+    let f = match set {
+        FactorSet::Full => f,
+        FactorSet::Linear => Factors {
+            yv: f.yv,
+            yr: f.yr,
+            nv: f.nv,
+            nr: f.nr,
+            ..Factors::DEEP
+        },
+    };
     (f, outside)
 }
 
@@ -191,7 +214,7 @@ mod tests {
             lpp_m: 120.0,
             block_coefficient: 0.70,
         };
-        factors(&i, ValidityPolicy::Extrapolate).0
+        factors(&i, ValidityPolicy::Extrapolate, FactorSet::Full).0
     }
 
     fn close(a: f64, b: f64, rel: f64) -> bool {
@@ -228,7 +251,7 @@ mod tests {
                 lpp_m: 320.0,
                 block_coefficient: 0.81,
             };
-            factors(&i, ValidityPolicy::Extrapolate).0
+            factors(&i, ValidityPolicy::Extrapolate, FactorSet::Full).0
         };
         for (ht, want) in [
             (2.0, [1.371, 0.947, 1.445, 0.986]),
@@ -256,7 +279,7 @@ mod tests {
             lpp_m: 160.93,
             block_coefficient: 0.584,
         };
-        let (f, out) = factors(&i, ValidityPolicy::Extrapolate);
+        let (f, out) = factors(&i, ValidityPolicy::Extrapolate, FactorSet::Full);
         assert!(close(f.yv, 2.725, 2e-3) && close(f.nv, 3.019, 2e-3));
         assert!(close(f.nr, 3.529, 2e-3));
         assert!((f.yr - -0.213).abs() < 2e-3, "{}", f.yr);
@@ -288,7 +311,7 @@ mod tests {
             lpp_m: 120.0,
             block_coefficient: 0.7,
         };
-        assert_eq!(factors(&i, ValidityPolicy::Clamp).0, Factors::DEEP);
+        assert_eq!(factors(&i, ValidityPolicy::Clamp, FactorSet::Full).0, Factors::DEEP);
         // Very deep but finite water tends to 1 continuously.
         let f = thesis(1e6);
         for v in [f.yv, f.yr, f.yvvv, f.yvvr, f.nv, f.nr, f.nvvv, f.nvvr, f.nvrr, f.nrrr] {
@@ -305,10 +328,25 @@ mod tests {
             lpp_m: 120.0,
             block_coefficient: 0.7,
         };
-        let (clamped, out) = factors(&i, ValidityPolicy::Clamp);
+        let (clamped, out) = factors(&i, ValidityPolicy::Clamp, FactorSet::Full);
         assert!(out.depth);
         assert_eq!(clamped, thesis(1.2));
-        let (extra, _) = factors(&i, ValidityPolicy::Extrapolate);
+        let (extra, _) = factors(&i, ValidityPolicy::Extrapolate, FactorSet::Full);
         assert!(extra.yv > clamped.yv);
+    }
+
+    #[test]
+    fn linear_set_keeps_only_linear_factors() {
+        let i = Input {
+            draught_m: 8.7,
+            depth_m: 8.7 * 1.2,
+            beam_m: 26.0,
+            lpp_m: 120.0,
+            block_coefficient: 0.7,
+        };
+        let (full, _) = factors(&i, ValidityPolicy::Clamp, FactorSet::Full);
+        let (lin, _) = factors(&i, ValidityPolicy::Clamp, FactorSet::Linear);
+        assert_eq!((lin.yv, lin.yr, lin.nv, lin.nr), (full.yv, full.yr, full.nv, full.nr));
+        assert_eq!((lin.yvvr, lin.nvvv, lin.nvvr), (1.0, 1.0, 1.0));
     }
 }
