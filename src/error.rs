@@ -21,7 +21,11 @@ impl fmt::Display for InputError {
         if self.field.is_empty() {
             write!(f, "{}: {}", self.source, self.problem)?;
         } else {
-            write!(f, "{}: field `{}`: {}", self.source, self.field, self.problem)?;
+            write!(
+                f,
+                "{}: field `{}`: {}",
+                self.source, self.field, self.problem
+            )?;
         }
         write!(f, "\n  fix: {}", self.fix)
     }
@@ -31,6 +35,36 @@ impl std::error::Error for InputError {}
 impl std::error::Error for Divergence {}
 
 impl InputError {
+    /// A TOML parse or shape error, with the dotted field (`particulars.lpp_m`) and line.
+    pub fn from_toml(text: &str, source: &str, e: &toml::de::Error, fix: &str) -> Self {
+        let msg = e.message();
+        let mut field = String::new();
+        for pat in ["unknown field `", "missing field `"] {
+            if let Some(i) = msg.find(pat) {
+                let rest = &msg[i + pat.len()..];
+                if let Some(j) = rest.find('`') {
+                    field = rest[..j].to_string();
+                }
+            }
+        }
+        let mut at = String::new();
+        if let Some(span) = e.span() {
+            let pos = span.start.min(text.len());
+            at = format!(" (line {})", text[..pos].lines().count().max(1));
+            let table = text[..pos]
+                .lines()
+                .rev()
+                .map(str::trim)
+                .find(|l| l.starts_with('[') && l.ends_with(']'))
+                .map(|l| l.trim_matches(|c| c == '[' || c == ']').trim().to_string());
+            if let (Some(t), false) = (table, field.is_empty()) {
+                field = format!("{t}.{field}");
+            }
+        }
+        let problem = msg.split_whitespace().collect::<Vec<_>>().join(" ");
+        Self::new(source, field, format!("{problem}{at}"), fix)
+    }
+
     pub fn new(
         source: impl Into<String>,
         field: impl Into<String>,

@@ -18,7 +18,11 @@ use narrows::validity::ValidityPolicy;
 use narrows::{Error, InputError};
 
 #[derive(Parser)]
-#[command(name = "narrows", version, about = "Ship traffic in shallow, confined water")]
+#[command(
+    name = "narrows",
+    version,
+    about = "Ship traffic in shallow, confined water"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -69,16 +73,16 @@ struct ManoeuvreArgs {
     #[arg(long)]
     heading_check_deg: Option<f64>,
     /// Approach speed, knots (default: the ship's design speed).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     speed_kn: Option<f64>,
     /// Water depth, m (default: deep water).
-    #[arg(long, conflicts_with = "h_over_t")]
+    #[arg(long, conflicts_with = "h_over_t", allow_negative_numbers = true)]
     depth_m: Option<f64>,
     /// Water depth as a multiple of the draught.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     h_over_t: Option<f64>,
     /// Time step, s.
-    #[arg(long, default_value_t = 0.1)]
+    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
     dt: f64,
     #[arg(long, value_enum, default_value_t = Integrator::Rk4)]
     integrator: Integrator,
@@ -110,9 +114,9 @@ fn main() -> ExitCode {
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            let bad_input = e
-                .chain()
-                .any(|c| c.is::<InputError>() || matches!(c.downcast_ref::<Error>(), Some(Error::Input(_))));
+            let bad_input = e.chain().any(|c| {
+                c.is::<InputError>() || matches!(c.downcast_ref::<Error>(), Some(Error::Input(_)))
+            });
             eprintln!("error: {e:#}");
             ExitCode::from(if bad_input { 2 } else { 1 })
         }
@@ -123,7 +127,11 @@ fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Ships { export, output } => ships(export, output),
         Command::Manoeuvre(a) => manoeuvre_cmd(a),
-        Command::Run { scenario, out, json } => run_scenario(scenario, out, json),
+        Command::Run {
+            scenario,
+            out,
+            json,
+        } => run_scenario(scenario, out, json),
     }
 }
 
@@ -186,7 +194,11 @@ fn manoeuvre_cmd(a: ManoeuvreArgs) -> anyhow::Result<()> {
         }
         (None, None) => f64::INFINITY,
     };
-    let depth_flag = if a.h_over_t.is_some() { "--h-over-t" } else { "--depth-m" };
+    let depth_flag = if a.h_over_t.is_some() {
+        "--h-over-t"
+    } else {
+        "--depth-m"
+    };
     check_depth(depth, ship.draught, depth_flag)?;
     let setup = Setup {
         depth_m: depth,
@@ -209,25 +221,40 @@ fn manoeuvre_cmd(a: ManoeuvreArgs) -> anyhow::Result<()> {
         return Err(InputError::new(
             "--rudder-deg",
             "rudder_deg",
-            format!("{r} deg is beyond the ship's rudder limit of {:.1} deg", setup.ship.rudder.max.to_degrees()),
+            format!(
+                "{r} deg is beyond the ship's rudder limit of {:.1} deg",
+                setup.ship.rudder.max.to_degrees()
+            ),
             "give an angle within the limit (positive to starboard)",
         )
         .into());
     }
     let src = "--speed-kn";
     let report = match a.kind {
-        Kind::Turning => Report::Turning(manoeuvre::turning::run(&setup, a.rudder_deg.unwrap_or(35.0), src)?),
+        Kind::Turning => Report::Turning(manoeuvre::turning::run(
+            &setup,
+            a.rudder_deg.unwrap_or(35.0),
+            src,
+        )?),
         Kind::Zigzag => {
             let r = a.rudder_deg.unwrap_or(10.0);
-            Report::Zigzag(manoeuvre::zigzag::run(&setup, r, a.heading_check_deg.unwrap_or(r.abs()), src)?)
+            Report::Zigzag(manoeuvre::zigzag::run(
+                &setup,
+                r,
+                a.heading_check_deg.unwrap_or(r.abs()),
+                src,
+            )?)
         }
-        Kind::InitialTurning => {
-            Report::InitialTurning(manoeuvre::initial_turning::run(&setup, a.rudder_deg.unwrap_or(10.0), src)?)
-        }
+        Kind::InitialTurning => Report::InitialTurning(manoeuvre::initial_turning::run(
+            &setup,
+            a.rudder_deg.unwrap_or(10.0),
+            src,
+        )?),
         Kind::Stopping => Report::Stopping(manoeuvre::stopping::run(&setup, a.astern_rpm, src)?),
     };
     if let Some(p) = &a.track {
-        write_track(p, report.track()).with_context(|| format!("writing the track {}", p.display()))?;
+        write_track(p, report.track())
+            .with_context(|| format!("writing the track {}", p.display()))?;
     }
     if a.json {
         println!("{}", serde_json::to_string_pretty(&report.to_json())?);
@@ -255,7 +282,12 @@ fn run_scenario(path: Option<PathBuf>, out: Option<PathBuf>, json: bool) -> anyh
         summary.push(serde_json::json!({ "case": case, "track_csv": p.display().to_string(), "result": report.to_json() }));
     }
     if json {
-        println!("{}", serde_json::to_string_pretty(&serde_json::json!({ "scenario": name, "cases": summary }))?);
+        println!(
+            "{}",
+            serde_json::to_string_pretty(
+                &serde_json::json!({ "scenario": name, "cases": summary })
+            )?
+        );
         return Ok(());
     }
     println!("scenario {name}: {}\n", scenario.file.scenario.description);
@@ -276,7 +308,13 @@ fn run_scenario(path: Option<PathBuf>, out: Option<PathBuf>, json: bool) -> anyh
         let base = turns[0].1.tactical_diameter_m;
         println!("tactical diameter relative to '{}':", turns[0].0);
         for (c, t) in &turns {
-            println!("  {:<24} {:>9.1} m  {:>6.2} L  ratio {:.3}", c, t.tactical_diameter_m, t.tactical_diameter_l, t.tactical_diameter_m / base);
+            println!(
+                "  {:<24} {:>9.1} m  {:>6.2} L  ratio {:.3}",
+                c,
+                t.tactical_diameter_m,
+                t.tactical_diameter_l,
+                t.tactical_diameter_m / base
+            );
         }
     }
     Ok(())

@@ -8,28 +8,48 @@ use narrows::ship::model::HullModel;
 #[test]
 fn mariner_nomoto_k_and_t() {
     let ship = library::load("mariner").unwrap();
-    let HullModel::Polynomial { hull, .. } = &ship.model else { panic!() };
+    let HullModel::Polynomial { hull, .. } = &ship.model else {
+        panic!()
+    };
     let c = |f: char, e| hull.coefficient(f, e).unwrap();
     let (u0, l, q) = (hull.reference_speed, ship.lpp, ship.q);
     assert!((u0 - 7.7175).abs() < 1e-3);
     // Linearised sway-yaw dynamics M nu' = D nu + b delta, dimensional.
     let d = [
-        [q * u0 * c('Y', (0, 1, 0, 0)), q * u0 * l * c('Y', (0, 0, 1, 0))],
-        [q * u0 * l * c('N', (0, 1, 0, 0)), q * u0 * l * l * c('N', (0, 0, 1, 0))],
+        [
+            q * u0 * c('Y', (0, 1, 0, 0)),
+            q * u0 * l * c('Y', (0, 0, 1, 0)),
+        ],
+        [
+            q * u0 * l * c('N', (0, 1, 0, 0)),
+            q * u0 * l * l * c('N', (0, 0, 1, 0)),
+        ],
     ];
-    let b = [q * u0 * u0 * c('Y', (0, 0, 0, 1)), q * u0 * u0 * l * c('N', (0, 0, 0, 1))];
+    let b = [
+        q * u0 * u0 * c('Y', (0, 0, 0, 1)),
+        q * u0 * u0 * l * c('N', (0, 0, 0, 1)),
+    ];
     let m = ship.mass_matrix;
     let (m11, m12, m21, m22) = (m[(1, 1)], m[(1, 2)], m[(2, 1)], m[(2, 2)]);
     let det_m = m11 * m22 - m12 * m21;
     let inv = [[m22 / det_m, -m12 / det_m], [-m21 / det_m, m11 / det_m]];
     let mul = |a: [[f64; 2]; 2], b: [[f64; 2]; 2]| {
         [
-            [a[0][0] * b[0][0] + a[0][1] * b[1][0], a[0][0] * b[0][1] + a[0][1] * b[1][1]],
-            [a[1][0] * b[0][0] + a[1][1] * b[1][0], a[1][0] * b[0][1] + a[1][1] * b[1][1]],
+            [
+                a[0][0] * b[0][0] + a[0][1] * b[1][0],
+                a[0][0] * b[0][1] + a[0][1] * b[1][1],
+            ],
+            [
+                a[1][0] * b[0][0] + a[1][1] * b[1][0],
+                a[1][0] * b[0][1] + a[1][1] * b[1][1],
+            ],
         ]
     };
     let a = mul(inv, d);
-    let bb = [inv[0][0] * b[0] + inv[0][1] * b[1], inv[1][0] * b[0] + inv[1][1] * b[1]];
+    let bb = [
+        inv[0][0] * b[0] + inv[0][1] * b[1],
+        inv[1][0] * b[0] + inv[1][1] * b[1],
+    ];
     // r/delta = (B2 s + A21 B1 - A11 B2) / (s^2 - tr A s + det A)
     let det_a = a[0][0] * a[1][1] - a[0][1] * a[1][0];
     let tr_a = a[0][0] + a[1][1];

@@ -23,12 +23,7 @@ fn terms(ship: &Ship) -> (Vec<Term>, Vec<Term>) {
 fn eval(terms: &[Term], v: f64, r: f64, d: f64) -> f64 {
     terms
         .iter()
-        .map(|t| {
-            t.coef
-                * v.powi(t.e.1 as i32)
-                * r.powi(t.e.2 as i32)
-                * d.powi(t.e.3 as i32)
-        })
+        .map(|t| t.coef * v.powi(t.e.1 as i32) * r.powi(t.e.2 as i32) * d.powi(t.e.3 as i32))
         .sum()
 }
 
@@ -42,7 +37,10 @@ fn steady_turn(y: &[Term], n: &[Term], m: f64, d: f64) -> (f64, f64) {
         let h = 1e-7;
         let fv = f(v + h, r);
         let fr = f(v, r + h);
-        let j = [[(fv[0] - f0[0]) / h, (fr[0] - f0[0]) / h], [(fv[1] - f0[1]) / h, (fr[1] - f0[1]) / h]];
+        let j = [
+            [(fv[0] - f0[0]) / h, (fr[0] - f0[0]) / h],
+            [(fv[1] - f0[1]) / h, (fr[1] - f0[1]) / h],
+        ];
         let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
         let dv = (f0[0] * j[1][1] - f0[1] * j[0][1]) / det;
         let dr = (j[0][0] * f0[1] - j[1][0] * f0[0]) / det;

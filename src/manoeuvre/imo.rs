@@ -6,6 +6,7 @@
 //!   5 + 0.5 L/V deg; second overshoot <= 25 deg, 40 deg, else 17.5 + 0.75 L/V deg;
 //! - 20/20 zig-zag: first overshoot <= 25 deg;
 //! - stopping: track reach <= 15 L (an Administration may allow up to 20 L for large ships).
+//!
 //! The standards apply in deep, unrestricted water. A verdict outside the standard's conditions
 //! (another rudder angle, shallow water) is still computed, and marked `applicable = false`.
 
@@ -25,7 +26,12 @@ pub struct Verdict {
 }
 
 impl Verdict {
-    pub fn at_most(criterion: impl Into<String>, value: f64, limit: f64, unit: &'static str) -> Self {
+    pub fn at_most(
+        criterion: impl Into<String>,
+        value: f64,
+        limit: f64,
+        unit: &'static str,
+    ) -> Self {
         Self {
             criterion: criterion.into(),
             value,
@@ -63,7 +69,9 @@ pub fn conditions_note(deep: bool, rudder_deg: f64, standard_rudder_deg: f64) ->
         why.push("the standard applies in deep, unrestricted water".to_string());
     }
     if (rudder_deg.abs() - standard_rudder_deg).abs() > 1e-9 {
-        why.push(format!("the criterion is defined for {standard_rudder_deg} deg rudder"));
+        why.push(format!(
+            "the criterion is defined for {standard_rudder_deg} deg rudder"
+        ));
     }
     (!why.is_empty()).then(|| why.join("; "))
 }

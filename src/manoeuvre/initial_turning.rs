@@ -54,7 +54,9 @@ pub fn run(setup: &Setup, rudder_deg: f64, speed_src: &str) -> Result<InitialTur
         return Err(Error::Input(InputError::new(
             speed_src,
             "rudder",
-            format!("with {rudder_deg} deg rudder the heading did not change 10 deg within {limit:.0} s"),
+            format!(
+                "with {rudder_deg} deg rudder the heading did not change 10 deg within {limit:.0} s"
+            ),
             "use a larger rudder angle",
         )));
     };
@@ -70,8 +72,13 @@ pub fn run(setup: &Setup, rudder_deg: f64, speed_src: &str) -> Result<InitialTur
         advance_m: adv,
         time_s: t,
         imo: vec![
-            Verdict::at_most("distance to 10 deg heading change <= 2.5 L", dist / l, imo::INITIAL_TURNING_L, "L")
-                .outside(why),
+            Verdict::at_most(
+                "distance to 10 deg heading change <= 2.5 L",
+                dist / l,
+                imo::INITIAL_TURNING_L,
+                "L",
+            )
+            .outside(why),
         ],
         validity_exceedances: exceedances(&run.vessel),
         track: std::mem::take(&mut run.track),

@@ -49,7 +49,12 @@ impl Setup {
     }
 
     /// Check the conditions; `what` names where each came from (file or flag) in errors.
-    pub fn validate(&self, depth_src: &str, speed_src: &str, dt_src: &str) -> Result<(), InputError> {
+    pub fn validate(
+        &self,
+        depth_src: &str,
+        speed_src: &str,
+        dt_src: &str,
+    ) -> Result<(), InputError> {
         if !(self.dt_s.is_finite() && self.dt_s > 0.0 && self.dt_s <= 5.0) {
             return Err(InputError::new(
                 dt_src,
@@ -62,7 +67,10 @@ impl Setup {
             return Err(InputError::new(
                 speed_src,
                 "speed",
-                format!("{} kn is not a usable approach speed", ms_to_kn(self.speed_m_s)),
+                format!(
+                    "{} kn is not a usable approach speed",
+                    ms_to_kn(self.speed_m_s)
+                ),
                 "give a positive speed in knots",
             ));
         }
@@ -89,7 +97,9 @@ pub fn check_depth(depth_m: f64, draught_m: f64, source: &str) -> Result<(), Inp
         return Err(InputError::new(
             source,
             "depth",
-            format!("{depth_m} m is at or below the ship's draught of {draught_m} m: the ship is aground"),
+            format!(
+                "{depth_m} m is at or below the ship's draught of {draught_m} m: the ship is aground"
+            ),
             format!("give a depth greater than {draught_m} m (H/T > 1)"),
         ));
     }
@@ -149,7 +159,12 @@ pub struct Run {
 impl Run {
     /// Start steady on a straight course, heading north at the origin.
     pub fn start(setup: &Setup, speed_src: &str) -> Result<Self, InputError> {
-        let mut vessel = Vessel::new(setup.ship.name.clone(), setup.ship.clone(), setup.depth_m, setup.options);
+        let mut vessel = Vessel::new(
+            setup.ship.name.clone(),
+            setup.ship.clone(),
+            setup.depth_m,
+            setup.options,
+        );
         let n = vessel.self_propulsion_rps(setup.speed_m_s).ok_or_else(|| {
             InputError::new(
                 speed_src,
@@ -187,7 +202,7 @@ impl Run {
         let after = self.vessel.state;
         self.distance_m += ((after[0] - before[0]).powi(2) + (after[1] - before[1]).powi(2)).sqrt();
         self.steps += 1;
-        if self.steps % self.every == 0 {
+        if self.steps.is_multiple_of(self.every) {
             self.track.push(Sample::of(&self.vessel));
         }
         Ok(before)
@@ -208,7 +223,11 @@ impl Run {
 
 /// Linear interpolation of `a` to `b` at the fraction where `fa` to `fb` crosses `level`.
 pub fn crossing(fa: f64, fb: f64, level: f64) -> f64 {
-    if fb == fa { 1.0 } else { ((level - fa) / (fb - fa)).clamp(0.0, 1.0) }
+    if fb == fa {
+        1.0
+    } else {
+        ((level - fa) / (fb - fa)).clamp(0.0, 1.0)
+    }
 }
 
 /// Validity exceedances of a run, for reports.

@@ -48,7 +48,10 @@ impl Report {
         };
         let mut rows = Vec::new();
         for (k, v) in &map {
-            if matches!(k.as_str(), "conditions" | "imo" | "validity_exceedances" | "manoeuvre") {
+            if matches!(
+                k.as_str(),
+                "conditions" | "imo" | "validity_exceedances" | "manoeuvre"
+            ) {
                 continue;
             }
             let Some(x) = v.as_f64() else { continue };
@@ -73,7 +76,14 @@ impl Report {
         };
         let mut s = format!(
             "{kind}: {} (L = {:.2} m), {water}\napproach {:.2} kn at {:.1} rpm; dt {} s, {:?}, validity policy {:?}, shallow-water factors {:?}\n\n",
-            c.ship, c.lpp_m, c.approach_speed_kn, c.approach_rpm, c.dt_s, c.integrator, c.options.validity, c.options.shallow_factors
+            c.ship,
+            c.lpp_m,
+            c.approach_speed_kn,
+            c.approach_rpm,
+            c.dt_s,
+            c.integrator,
+            c.options.validity,
+            c.options.shallow_factors
         );
         let rows = self.rows();
         let w = rows.iter().map(|r| r.0.len()).max().unwrap_or(10);
@@ -118,7 +128,9 @@ pub fn exceedance_text(exc: &[ExceedanceRow]) -> String {
 
 /// Split `tactical_diameter_m` into ("tactical_diameter", "m").
 fn split_unit(key: &str) -> (&str, &str) {
-    for suffix in ["_m_s", "_deg_s", "_kn", "_deg", "_pct", "_rpm", "_m", "_l", "_s"] {
+    for suffix in [
+        "_m_s", "_deg_s", "_kn", "_deg", "_pct", "_rpm", "_m", "_l", "_s",
+    ] {
         if let Some(name) = key.strip_suffix(suffix) {
             let unit = match suffix {
                 "_m_s" => "m/s",

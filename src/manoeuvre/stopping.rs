@@ -3,6 +3,7 @@
 //! (surge speed u <= 0).
 //! - track reach: the distance along the track, m and L (standard: at most 15 L);
 //! - head reach: along the original course; lateral deviation: across it; time to stop.
+//!
 //! Choice: "full astern" is an rpm order equal to minus the design rpm, reached at the ship's
 //! engine rate limit (`propeller.rpm_rate_rpm_per_s`); override with `astern_rpm`.
 
@@ -65,9 +66,10 @@ pub fn run(setup: &Setup, astern_rpm: Option<f64>, speed_src: &str) -> Result<St
         )));
     };
     let l = setup.ship.lpp;
-    let why = (!setup.depth_m.is_finite())
-        .then_some(())
-        .map_or(Some("the standard applies in deep, unrestricted water".to_string()), |_| None);
+    let why = (!setup.depth_m.is_finite()).then_some(()).map_or(
+        Some("the standard applies in deep, unrestricted water".to_string()),
+        |_| None,
+    );
     Ok(Stopping {
         manoeuvre: "stopping",
         conditions: Conditions::of(&run),
@@ -78,7 +80,10 @@ pub fn run(setup: &Setup, astern_rpm: Option<f64>, speed_src: &str) -> Result<St
         head_reach_l: head / l,
         lateral_deviation_m: lateral,
         time_to_stop_s: t,
-        imo: vec![Verdict::at_most("track reach <= 15 L", reach / l, imo::TRACK_REACH_L, "L").outside(why)],
+        imo: vec![
+            Verdict::at_most("track reach <= 15 L", reach / l, imo::TRACK_REACH_L, "L")
+                .outside(why),
+        ],
         validity_exceedances: exceedances(&run.vessel),
         track: std::mem::take(&mut run.track),
     })

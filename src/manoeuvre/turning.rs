@@ -4,6 +4,7 @@
 //! - transfer: distance across it at 90 deg; tactical diameter: across it at 180 deg;
 //! - steady turning diameter D = 2 U / |r|, averaged over heading changes 360-540 deg;
 //! - speed loss: 1 - U_steady / U_approach; times to 90 and 180 deg.
+//!
 //! Distances are also given in ship lengths (`_l`).
 
 use serde::Serialize;
@@ -45,7 +46,9 @@ pub fn run(setup: &Setup, rudder_deg: f64, speed_src: &str) -> Result<Turning, E
     let side = if rudder_deg >= 0.0 { 1.0 } else { -1.0 };
     run.vessel.rudder_order = rad(rudder_deg);
     let limit = run.limit_s(120.0);
-    let (mut at90, mut at180): (Option<(f64, f64, f64)>, Option<(f64, f64)>) = (None, None);
+    // (advance, transfer, time) at 90 deg; (transfer, time) at 180 deg.
+    let mut at90: Option<[f64; 3]> = None;
+    let mut at180: Option<[f64; 2]> = None;
     let (mut sum_u, mut sum_r, mut sum_beta, mut count) = (0.0, 0.0, 0.0, 0usize);
     let mut max_squat: f64 = 0.0;
     loop {
@@ -58,11 +61,11 @@ pub fn run(setup: &Setup, rudder_deg: f64, speed_src: &str) -> Result<Turning, E
         if at90.is_none() && h1 >= 90.0 {
             let f = crossing(h0, h1, 90.0);
             let lerp = |i: usize| b[i] + f * (a[i] - b[i]);
-            at90 = Some((lerp(0), lerp(1) * side, t0 + f * dt));
+            at90 = Some([lerp(0), lerp(1) * side, t0 + f * dt]);
         }
         if at180.is_none() && h1 >= 180.0 {
             let f = crossing(h0, h1, 180.0);
-            at180 = Some((b[1] + f * (a[1] - b[1]), t0 + f * dt));
+            at180 = Some([b[1] + f * (a[1] - b[1]), t0 + f * dt]);
         }
         if (360.0..540.0).contains(&h1) {
             let u = (a[3] * a[3] + a[4] * a[4]).sqrt();
@@ -77,7 +80,7 @@ pub fn run(setup: &Setup, rudder_deg: f64, speed_src: &str) -> Result<Turning, E
     }
     run.finish();
     let l = setup.ship.lpp;
-    let (Some((adv, tr, t90)), Some((td, t180))) = (at90, at180) else {
+    let (Some([adv, tr, t90]), Some([td, t180])) = (at90, at180) else {
         return Err(Error::Input(crate::error::InputError::new(
             speed_src,
             "rudder",
@@ -94,15 +97,24 @@ pub fn run(setup: &Setup, rudder_deg: f64, speed_src: &str) -> Result<Turning, E
         (sum_u / c, sum_r / c, sum_beta / c)
     } else {
         let s = run.vessel.state;
-        ((s[3] * s[3] + s[4] * s[4]).sqrt(), s[5].abs(), (-s[4]).atan2(s[3]))
+        (
+            (s[3] * s[3] + s[4] * s[4]).sqrt(),
+            s[5].abs(),
+            (-s[4]).atan2(s[3]),
+        )
     };
     let std_d = 2.0 * u_ss / r_ss;
     let deep = !setup.depth_m.is_finite();
     let why = imo::conditions_note(deep, rudder_deg, 35.0);
     let imo = vec![
         Verdict::at_most("advance <= 4.5 L", adv / l, imo::ADVANCE_L, "L").outside(why.clone()),
-        Verdict::at_most("tactical diameter <= 5 L", td / l, imo::TACTICAL_DIAMETER_L, "L")
-            .outside(why),
+        Verdict::at_most(
+            "tactical diameter <= 5 L",
+            td / l,
+            imo::TACTICAL_DIAMETER_L,
+            "L",
+        )
+        .outside(why),
     ];
     Ok(Turning {
         manoeuvre: "turning",

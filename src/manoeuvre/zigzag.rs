@@ -32,7 +32,12 @@ pub struct Zigzag {
 
 /// Zig-zag with rudder `rudder_deg` and heading check `check_deg` (10/10, 20/20, ...),
 /// starboard first.
-pub fn run(setup: &Setup, rudder_deg: f64, check_deg: f64, speed_src: &str) -> Result<Zigzag, Error> {
+pub fn run(
+    setup: &Setup,
+    rudder_deg: f64,
+    check_deg: f64,
+    speed_src: &str,
+) -> Result<Zigzag, Error> {
     let a = rudder_deg.abs();
     let mut run = Run::start(setup, speed_src)?;
     run.vessel.rudder_order = rad(a);
@@ -71,7 +76,9 @@ pub fn run(setup: &Setup, rudder_deg: f64, check_deg: f64, speed_src: &str) -> R
         return Err(Error::Input(crate::error::InputError::new(
             speed_src,
             "rudder",
-            format!("the {a}/{check_deg} zig-zag did not complete two overshoots within {limit:.0} s"),
+            format!(
+                "the {a}/{check_deg} zig-zag did not complete two overshoots within {limit:.0} s"
+            ),
             "use a larger rudder angle or a smaller heading check",
         )));
     }

@@ -8,9 +8,16 @@ use crate::manoeuvre::Sample;
 
 /// Write `contents` to `path` atomically (temporary file in the same directory, then rename).
 pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    std::fs::create_dir_all(dir).map_err(|e| Error::io(format!("creating {}", dir.display()), e))?;
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    std::fs::create_dir_all(dir)
+        .map_err(|e| Error::io(format!("creating {}", dir.display()), e))?;
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
     let tmp = dir.join(format!(".{name}.tmp-{}", std::process::id()));
     let write = || -> std::io::Result<()> {
         let mut f = std::fs::File::create(&tmp)?;
@@ -24,7 +31,8 @@ pub fn write_atomic(path: &Path, contents: &[u8]) -> Result<()> {
     })
 }
 
-pub const TRACK_HEADER: &str = "t_s,x_m,y_m,heading_deg,u_m_s,v_m_s,r_deg_s,speed_kn,rudder_deg,rudder_order_deg,rpm,squat_m";
+pub const TRACK_HEADER: &str =
+    "t_s,x_m,y_m,heading_deg,u_m_s,v_m_s,r_deg_s,speed_kn,rudder_deg,rudder_order_deg,rpm,squat_m";
 
 /// The track as CSV text.
 pub fn track_csv(track: &[Sample]) -> String {

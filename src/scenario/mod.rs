@@ -43,7 +43,8 @@ use crate::validity::ValidityPolicy;
 /// The bundled default scenario: thesis Fig 4.3, the 20 deg turning circle of the thesis ship
 /// in deep water and at H/T = 1.2.
 pub const DEFAULT_NAME: &str = "fairways/thesis-channel/scenarios/fig-4-3-turning.toml";
-pub const DEFAULT_TEXT: &str = include_str!("../../fairways/thesis-channel/scenarios/fig-4-3-turning.toml");
+pub const DEFAULT_TEXT: &str =
+    include_str!("../../fairways/thesis-channel/scenarios/fig-4-3-turning.toml");
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -114,10 +115,10 @@ pub struct Scenario {
 impl Scenario {
     pub fn parse(text: &str, source: &str, base_dir: &Path) -> Result<Self, InputError> {
         let file: ScenarioFile = toml::from_str(text).map_err(|e| {
-            InputError::new(
+            InputError::from_toml(
+                text,
                 source,
-                "",
-                e.message().split_whitespace().collect::<Vec<_>>().join(" "),
+                &e,
                 "correct the key or value; the README's \"Scenario files\" lists every key",
             )
         })?;
@@ -169,7 +170,8 @@ impl Scenario {
 
     /// The bundled default scenario.
     pub fn default_bundled() -> Self {
-        Self::parse(DEFAULT_TEXT, DEFAULT_NAME, Path::new(".")).expect("the bundled default scenario is valid")
+        Self::parse(DEFAULT_TEXT, DEFAULT_NAME, Path::new("."))
+            .expect("the bundled default scenario is valid")
     }
 
     pub fn load(path: &Path) -> Result<Self, InputError> {
@@ -216,17 +218,28 @@ impl Scenario {
             setup.validate(&field("depth_m"), &field("speed_kn"), &field("dt_s"))?;
             let src = field("speed_kn");
             let report = match m.kind {
-                Kind::Turning => Report::Turning(manoeuvre::turning::run(&setup, m.rudder_deg.unwrap_or(35.0), &src)?),
+                Kind::Turning => Report::Turning(manoeuvre::turning::run(
+                    &setup,
+                    m.rudder_deg.unwrap_or(35.0),
+                    &src,
+                )?),
                 Kind::Zigzag => {
                     let a = m.rudder_deg.unwrap_or(10.0);
-                    Report::Zigzag(manoeuvre::zigzag::run(&setup, a, m.heading_check_deg.unwrap_or(a.abs()), &src)?)
+                    Report::Zigzag(manoeuvre::zigzag::run(
+                        &setup,
+                        a,
+                        m.heading_check_deg.unwrap_or(a.abs()),
+                        &src,
+                    )?)
                 }
                 Kind::InitialTurning => Report::InitialTurning(manoeuvre::initial_turning::run(
                     &setup,
                     m.rudder_deg.unwrap_or(10.0),
                     &src,
                 )?),
-                Kind::Stopping => Report::Stopping(manoeuvre::stopping::run(&setup, m.astern_rpm, &src)?),
+                Kind::Stopping => {
+                    Report::Stopping(manoeuvre::stopping::run(&setup, m.astern_rpm, &src)?)
+                }
             };
             out.push((m.name.clone(), report));
         }

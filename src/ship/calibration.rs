@@ -6,6 +6,7 @@
 //! - the design rpm is known (`hull.resistance.kind = "calibrated"`, the Mariner): the
 //!   resistance coefficient k of X_R = -k u|u| is solved in closed form,
 //!   k = (X_hull + X_propeller)/V^2 at the design point.
+//!
 //! At another speed or depth, [`self_propulsion_rps`] solves the rpm the same way with the
 //! vessel's depth-corrected coefficients; the manoeuvres approach at that rpm.
 
@@ -46,7 +47,8 @@ pub fn self_propulsion_rps(ship: &Ship, c: &StepCoefficients, u: f64) -> Option<
 
 pub(crate) fn calibrate_design_point(ship: &mut Ship, source: &str) -> Result<(), InputError> {
     let v = ship.design_speed;
-    let calibrate_resistance = matches!(&ship.model, HullModel::Polynomial { hull, .. } if hull.resistance_k == 0.0);
+    let calibrate_resistance =
+        matches!(&ship.model, HullModel::Polynomial { hull, .. } if hull.resistance_k == 0.0);
     let c = ship.new_step_coefficients();
     if calibrate_resistance {
         let net = surge_balance(ship, &c, v, ship.design_rps);

@@ -95,7 +95,8 @@ mod tests {
         ] {
             let (ct, _) = f.ct(j, 1.0, 1.0);
             let beta = j.atan2(0.7 * std::f64::consts::PI).to_degrees();
-            let kt = ct * std::f64::consts::PI / 8.0 * (j * j + (0.7 * std::f64::consts::PI).powi(2));
+            let kt =
+                ct * std::f64::consts::PI / 8.0 * (j * j + (0.7 * std::f64::consts::PI).powi(2));
             assert!((beta - beta_deg).abs() < 0.01, "beta {beta}");
             assert!((ct - ct_w).abs() < 1.5e-4, "J {j}: CT {ct} vs {ct_w}");
             assert!((kt - kt_w).abs() < 1.5e-4, "J {j}: KT {kt} vs {kt_w}");

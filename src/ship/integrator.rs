@@ -28,7 +28,12 @@ fn axpy(x: &StateVec, k: &StateVec, h: f64) -> StateVec {
 impl Integrator {
     /// One step of size `dt` of dx/dt = f(x).
     #[inline]
-    pub fn step<F: FnMut(&StateVec) -> StateVec>(self, x: &StateVec, dt: f64, mut f: F) -> StateVec {
+    pub fn step<F: FnMut(&StateVec) -> StateVec>(
+        self,
+        x: &StateVec,
+        dt: f64,
+        mut f: F,
+    ) -> StateVec {
         match self {
             Integrator::Euler => axpy(x, &f(x), dt),
             Integrator::Rk4 => {

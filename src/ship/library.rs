@@ -37,7 +37,10 @@ pub fn load(name_or_path: &str) -> Result<Arc<Ship>, InputError> {
         InputError::new(
             name_or_path,
             "",
-            format!("is neither a bundled ship ({}) nor a readable file: {e}", names().join(", ")),
+            format!(
+                "is neither a bundled ship ({}) nor a readable file: {e}",
+                names().join(", ")
+            ),
             "give a bundled name (`narrows ships` lists them) or the path of a ship TOML file",
         )
     })?;

@@ -3,13 +3,20 @@
 //!
 //! Equations of motion, with the body origin at midship and v the sway velocity there
 //! (formulas.md section 1):
-//!   M [du/dt, dv/dt, dr/dt]^T = F_hull + F_rudder + F_propeller + F_coriolis + F_external
+//!
+//! ```text
+//! M [du/dt, dv/dt, dr/dt]^T = F_hull + F_rudder + F_propeller + F_coriolis + F_external
+//! ```
+//!
 //! M is constant per ship and inverted once on loading. F_coriolis depends on the model's form:
-//! - polynomial, `rigid_body_on_left` (the thesis, eq 2.1 with `+ m u r` restored):
+//!
+//! ```text
+//! polynomial, rigid_body_on_left (the thesis, eq 2.1 with `+ m u r` restored):
 //!     X += m v r + m xg r^2,  Y -= m u r,  N -= m xg u r
-//! - polynomial, `in_coefficients` (Fossen's Mariner): nothing; the coefficients are totals.
-//! - MMG (Yasukawa & Yoshimura 2015 eq 4):
+//! polynomial, in_coefficients (Fossen's Mariner): nothing; the coefficients are totals.
+//! MMG (Yasukawa & Yoshimura 2015 eq 4):
 //!     X += (m + my) v r + xG m r^2,  Y -= (m + mx) u r,  N -= xG m u r
+//! ```
 
 use nalgebra::Matrix3;
 
@@ -44,6 +51,8 @@ impl Forces {
     }
 }
 
+// One per ship, shared by reference between vessels: the size difference costs nothing.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq)]
 pub enum HullModel {
     Polynomial {
@@ -119,9 +128,7 @@ impl Ship {
         let sm = 0.5 * rho * area * l;
         let (mass, xg, izz, displacement) = match file.mass {
             MassSpec::Particulars { xg_m, kzz_m } => {
-                let disp = p
-                    .displacement_m3
-                    .unwrap_or(p.block_coefficient * l * b * t);
+                let disp = p.displacement_m3.unwrap_or(p.block_coefficient * l * b * t);
                 let m = rho * disp;
                 (m, xg_m, m * (kzz_m * kzz_m + xg_m * xg_m), disp)
             }
@@ -159,7 +166,10 @@ impl Ship {
             }
             HullSpec::Mmg(h) => {
                 let s = 0.5 * rho * l * t;
-                ([h.mx * s * l, h.my * s * l, 0.0, 0.0, h.jz * s * l.powi(3)], None)
+                (
+                    [h.mx * s * l, h.my * s * l, 0.0, 0.0, h.jz * s * l.powi(3)],
+                    None,
+                )
             }
         };
         let mass_matrix = Matrix3::new(
@@ -337,7 +347,7 @@ impl Ship {
                 propeller,
                 coriolis,
             } => {
-                let (h, rud) = hull.forces(c, self.q, self.lpp, u, v, r, delta);
+                let (h, rud) = hull.forces(c, self.q, self.lpp, [u, v, r], delta);
                 let ua = u * (1.0 - propeller.wake_fraction);
                 let thrust = propeller.fit.thrust(self.rho, ua, n, propeller.diameter);
                 let xp = effective_thrust(thrust, propeller.thrust_deduction);
@@ -364,8 +374,17 @@ impl Ship {
             } => {
                 let h = hull.forces(c, self.q, self.lpp, u, v, r);
                 let w = propeller.working(self.rho, self.lpp, u, v, r, n);
-                let rud =
-                    rudder.forces(self.rho, self.lpp, propeller.diameter, &w, u, v, r, n, delta);
+                let rud = rudder.forces(
+                    self.rho,
+                    self.lpp,
+                    propeller.diameter,
+                    &w,
+                    u,
+                    v,
+                    r,
+                    n,
+                    delta,
+                );
                 let (mx, my) = (self.added[0], self.added[1]);
                 let cor = [
                     (m + my) * v * r + xg * m * r * r,

@@ -120,9 +120,7 @@ impl PolynomialHull {
             n: build('N', &spec.n),
             prime: spec.prime_system,
             velocity: spec.velocity,
-            reference_speed: spec
-                .reference_speed_kn
-                .map_or(0.0, crate::units::kn_to_ms),
+            reference_speed: spec.reference_speed_kn.map_or(0.0, crate::units::kn_to_ms),
             resistance_k,
         }
     }
@@ -155,18 +153,17 @@ impl PolynomialHull {
     }
 
     /// Hull forces split into (without rudder terms, rudder terms), in N and N m, plus the
-    /// resistance in the first. `q` = (rho/2) A, `l` = L.
+    /// resistance in the first. `q` = (rho/2) A, `l` = L, `nu` = (u, v, r).
     #[inline]
     pub fn forces(
         &self,
         c: &StepCoefficients,
         q: f64,
         l: f64,
-        u: f64,
-        v: f64,
-        r: f64,
+        nu: [f64; 3],
         delta: f64,
     ) -> ([f64; 3], [f64; 3]) {
+        let [u, v, r] = nu;
         let vv = u * u + v * v;
         let res = -c.resistance * u * u.abs();
         if vv <= 1e-12 {

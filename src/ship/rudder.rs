@@ -85,8 +85,8 @@ impl Actuator {
             (self.max + self.dead_band) * order.signum()
         };
         let e = target - angle;
-        let stop = e.abs() < self.dead_band
-            || (angle.abs() >= self.max && e.signum() == angle.signum());
+        let stop =
+            e.abs() < self.dead_band || (angle.abs() >= self.max && e.signum() == angle.signum());
         if stop || e == 0.0 {
             0.0
         } else {

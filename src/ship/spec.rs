@@ -296,15 +296,10 @@ impl ShipFile {
     /// Parse and validate a ship file's text. `source` names it in errors.
     pub fn parse(text: &str, source: &str) -> Result<Self, InputError> {
         let file: ShipFile = toml::from_str(text).map_err(|e| {
-            let field = toml_field(&e);
-            let at = e
-                .span()
-                .map(|r| format!(" (line {})", text[..r.start.min(text.len())].lines().count().max(1)))
-                .unwrap_or_default();
-            InputError::new(
+            InputError::from_toml(
+                text,
                 source,
-                field,
-                format!("{}{at}", one_line(e.message())),
+                &e,
                 "correct the key or value; `narrows ships --export thesis` writes a complete template",
             )
         })?;
@@ -315,14 +310,24 @@ impl ShipFile {
     pub fn validate(&self, source: &str) -> Result<(), InputError> {
         let c = Checker { source };
         if self.name.trim().is_empty() {
-            return Err(InputError::new(source, "name", "is empty", "give the ship a name"));
+            return Err(InputError::new(
+                source,
+                "name",
+                "is empty",
+                "give the ship a name",
+            ));
         }
         let p = &self.particulars;
         c.positive("particulars.lpp_m", p.lpp_m)?;
         c.positive("particulars.beam_m", p.beam_m)?;
         c.positive("particulars.draught_m", p.draught_m)?;
         c.finite("particulars.trim_m", p.trim_m)?;
-        c.within("particulars.block_coefficient", p.block_coefficient, 0.3, 1.0)?;
+        c.within(
+            "particulars.block_coefficient",
+            p.block_coefficient,
+            0.3,
+            1.0,
+        )?;
         if let Some(v) = p.displacement_m3 {
             c.positive("particulars.displacement_m3", v)?;
         }
@@ -330,7 +335,10 @@ impl ShipFile {
             return Err(InputError::new(
                 source,
                 "particulars.beam_m",
-                format!("beam {} m is not less than the length {} m", p.beam_m, p.lpp_m),
+                format!(
+                    "beam {} m is not less than the length {} m",
+                    p.beam_m, p.lpp_m
+                ),
                 "check the length and beam (they are in metres)",
             ));
         }
@@ -495,6 +503,18 @@ impl PolynomialSpec {
                 }
             }
         }
+        for (force, mono) in REQUIRED_LINEAR {
+            let table = if force == "Y" { &self.y } else { &self.n };
+            let want = parse_monomial(mono);
+            if !table.keys().any(|k| parse_monomial(k) == want) {
+                return Err(InputError::new(
+                    src,
+                    format!("hull.{force}.{mono}"),
+                    "is missing; a polynomial hull needs the linear derivatives Yv, Yr, Yd, Nv, Nr and Nd",
+                    format!("add `{mono} = <value>` under [hull.{force}]"),
+                ));
+            }
+        }
         for (key, v) in &self.kappa {
             let field = format!("hull.kappa.{key}");
             c.positive(&field, *v)?;
@@ -555,18 +575,6 @@ impl PolynomialSpec {
                 seen.push((e, key));
             }
         }
-        for (force, mono) in REQUIRED_LINEAR {
-            let table = if force == "Y" { &self.y } else { &self.n };
-            let want = parse_monomial(mono);
-            if !table.keys().any(|k| parse_monomial(k) == want) {
-                return Err(InputError::new(
-                    src,
-                    format!("hull.{force}.{mono}"),
-                    "is missing; a polynomial hull needs the linear derivatives Yv, Yr, Yd, Nv, Nr and Nd",
-                    format!("add `{mono} = <value>` under [hull.{force}]"),
-                ));
-            }
-        }
         Ok(())
     }
 }
@@ -618,24 +626,6 @@ impl MmgSpec {
         c.positive("hull.rudder.epsilon", r.epsilon)?;
         Ok(())
     }
-}
-
-/// The dotted key path of a TOML error, from its message where serde names a field.
-fn toml_field(e: &toml::de::Error) -> String {
-    let msg = e.message();
-    for pat in ["unknown field `", "missing field `"] {
-        if let Some(i) = msg.find(pat) {
-            let rest = &msg[i + pat.len()..];
-            if let Some(j) = rest.find('`') {
-                return rest[..j].to_string();
-            }
-        }
-    }
-    String::new()
-}
-
-fn one_line(s: &str) -> String {
-    s.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 
 #[cfg(test)]

@@ -69,7 +69,12 @@ pub struct Vessel {
 
 impl Vessel {
     /// A vessel at rest at the origin, heading north, in water of `depth` m (infinite: deep).
-    pub fn new(name: impl Into<String>, ship: Arc<Ship>, depth: f64, options: ModelOptions) -> Self {
+    pub fn new(
+        name: impl Into<String>,
+        ship: Arc<Ship>,
+        depth: f64,
+        options: ModelOptions,
+    ) -> Self {
         let coefficients = ship.new_step_coefficients();
         let mut v = Self {
             name: name.into(),
@@ -115,7 +120,8 @@ impl Vessel {
         if sq.outside_depth {
             self.validity.note(Model::BarrassSquat, "h_over_t", dt);
         } else if sq.outside_cb {
-            self.validity.note(Model::BarrassSquat, "block_coefficient", dt);
+            self.validity
+                .note(Model::BarrassSquat, "block_coefficient", dt);
         }
         let teff = s.draught + sq.max_squat_m;
         let (factors, out) = kijima::factors(
@@ -130,13 +136,19 @@ impl Vessel {
             self.options.shallow_factors,
         );
         if out.depth {
-            self.validity.note(Model::KijimaShallowWater, "h_over_t", dt);
+            self.validity
+                .note(Model::KijimaShallowWater, "h_over_t", dt);
         } else if out.block_coefficient && depth.is_finite() {
             self.validity
                 .note(Model::KijimaShallowWater, "block_coefficient", dt);
         }
-        let (surge_factor, surge_out) =
-            surge::resistance_factor(depth, sq.max_squat_m, s.draught, s.beam, self.options.validity);
+        let (surge_factor, surge_out) = surge::resistance_factor(
+            depth,
+            sq.max_squat_m,
+            s.draught,
+            s.beam,
+            self.options.validity,
+        );
         if surge_out {
             self.validity
                 .note(Model::ShallowSurgeResistance, "ukc_over_draught", dt);
@@ -185,7 +197,8 @@ impl Vessel {
             [u * co - v * s, u * s + v * co, r, a[0], a[1], a[2]]
         });
         if outside {
-            self.validity.note(Model::MmgPropellerQuadrant, "quadrant", dt);
+            self.validity
+                .note(Model::MmgPropellerQuadrant, "quadrant", dt);
         }
         self.time += dt;
         self.check(&next)?;

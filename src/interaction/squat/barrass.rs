@@ -72,7 +72,12 @@ pub fn open_water(i: &Input) -> Output {
 }
 
 /// S = B T / (FB H).
-pub fn open_water_blockage(block_coefficient: f64, beam_m: f64, draught_m: f64, depth_m: f64) -> f64 {
+pub fn open_water_blockage(
+    block_coefficient: f64,
+    beam_m: f64,
+    draught_m: f64,
+    depth_m: f64,
+) -> f64 {
     beam_m * draught_m / (width_of_influence_m(block_coefficient, beam_m) * depth_m)
 }
 

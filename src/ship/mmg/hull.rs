@@ -69,13 +69,17 @@ impl Hull {
         } else {
             0.0
         };
-        let x = -c.resistance * sign_u + c.x[0] * v2 + c.x[1] * vp * rp + c.x[2] * r2 + c.x[3] * v2 * v2;
+        let x = -c.resistance * sign_u
+            + c.x[0] * v2
+            + c.x[1] * vp * rp
+            + c.x[2] * r2
+            + c.x[3] * v2 * v2;
         let mono = [vp, rp, v2 * vp, v2 * rp, vp * r2, r2 * rp];
         let mut y = 0.0;
         let mut n = 0.0;
-        for i in 0..6 {
-            y += c.y[i] * mono[i];
-            n += c.n[i] * mono[i];
+        for ((cy, cn), m) in c.y.iter().zip(&c.n).zip(mono) {
+            y += cy * m;
+            n += cn * m;
         }
         let qf = q * uu;
         [x * qf, y * qf, n * qf * l]

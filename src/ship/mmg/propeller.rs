@@ -52,7 +52,11 @@ impl Propeller {
             (0.0, 0.0)
         };
         let beta_p = beta - self.xp_prime * rp;
-        let c2 = if beta_p > 0.0 { self.c2_plus } else { self.c2_minus };
+        let c2 = if beta_p > 0.0 {
+            self.c2_plus
+        } else {
+            self.c2_minus
+        };
         let one_minus_w = (1.0 - self.wake_fraction_straight)
             * (1.0 + (1.0 - (-self.c1 * beta_p.abs()).exp()) * (c2 - 1.0));
         let ua = u * one_minus_w;

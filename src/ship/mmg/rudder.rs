@@ -53,13 +53,22 @@ impl Rudder {
         let slip = if p.kt > 0.0 && n > 0.0 && ua >= 0.0 {
             let nd = n * dp;
             ua * (1.0 - self.kappa)
-                + self.kappa * (ua * ua + 8.0 * p.kt * nd * nd / std::f64::consts::PI).max(0.0).sqrt()
+                + self.kappa
+                    * (ua * ua + 8.0 * p.kt * nd * nd / std::f64::consts::PI)
+                        .max(0.0)
+                        .sqrt()
         } else {
             ua
         };
-        let ur = self.epsilon * (self.eta * slip * slip + (1.0 - self.eta) * ua * ua).sqrt() * ua_sign(ua);
+        let ur = self.epsilon
+            * (self.eta * slip * slip + (1.0 - self.eta) * ua * ua).sqrt()
+            * ua_sign(ua);
         let beta_r = beta - self.lr_prime * rp;
-        let gamma = if beta_r < 0.0 { self.gamma_minus } else { self.gamma_plus };
+        let gamma = if beta_r < 0.0 {
+            self.gamma_minus
+        } else {
+            self.gamma_plus
+        };
         let vr = big_u * gamma * beta_r;
         let inflow = if ur.abs() > 1e-9 {
             (vr / ur).atan()

@@ -31,7 +31,17 @@ pub const CB_BOX: Range = Range::new("block_coefficient", 0.70, 0.85);
 /// Which factors are applied (formulas.md section 8 warns that the nonlinear polynomial factors
 /// take extreme values outside the tanker hulls of the regression base; `Linear` is its
 /// alternative).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize, clap::ValueEnum)]
+#[derive(
+    Debug,
+    Clone,
+    Copy,
+    PartialEq,
+    Eq,
+    Default,
+    serde::Serialize,
+    serde::Deserialize,
+    clap::ValueEnum,
+)]
 #[serde(rename_all = "snake_case")]
 pub enum FactorSet {
     /// Every factor, as the thesis applies them (Fig 4.3) plus fYvvv: the default.
@@ -180,8 +190,18 @@ pub fn factors(input: &Input, policy: ValidityPolicy, set: FactorSet) -> (Factor
             1.77e3 * cb1 - 413.0,
             -1.98e3 * cb1 + 467.0,
         ),
-        nvvr: poly(h, 91.0 * dbt - 25.0, -515.0 * dbt + 144.0, 508.0 * dbt - 143.0),
-        nvrr: poly(h, 40.0 * bdt - 88.0, -295.0 * bdt + 645.0, 312.0 * bdt - 678.0),
+        nvvr: poly(
+            h,
+            91.0 * dbt - 25.0,
+            -515.0 * dbt + 144.0,
+            508.0 * dbt - 143.0,
+        ),
+        nvrr: poly(
+            h,
+            40.0 * bdt - 88.0,
+            -295.0 * bdt + 645.0,
+            312.0 * bdt - 678.0,
+        ),
         nrrr: poly(
             h,
             -0.196e4 * cbt * cbt + 448.0 * cbt - 25.0,
@@ -233,9 +253,14 @@ mod tests {
         ];
         for (ht, want) in rows {
             let f = thesis(ht);
-            let got = [f.yv, f.yr, f.yvvv, f.yvvr, f.nv, f.nr, f.nvvv, f.nvvr, f.nvrr, f.nrrr];
+            let got = [
+                f.yv, f.yr, f.yvvv, f.yvvr, f.nv, f.nr, f.nvvv, f.nvvr, f.nvrr, f.nrrr,
+            ];
             for (k, (g, w)) in got.iter().zip(want).enumerate() {
-                assert!(close(*g, w, 2e-3) || (g - w).abs() < 2e-3, "H/T {ht} col {k}: {g} vs {w}");
+                assert!(
+                    close(*g, w, 2e-3) || (g - w).abs() < 2e-3,
+                    "H/T {ht} col {k}: {g} vs {w}"
+                );
             }
         }
     }
@@ -311,10 +336,15 @@ mod tests {
             lpp_m: 120.0,
             block_coefficient: 0.7,
         };
-        assert_eq!(factors(&i, ValidityPolicy::Clamp, FactorSet::Full).0, Factors::DEEP);
+        assert_eq!(
+            factors(&i, ValidityPolicy::Clamp, FactorSet::Full).0,
+            Factors::DEEP
+        );
         // Very deep but finite water tends to 1 continuously.
         let f = thesis(1e6);
-        for v in [f.yv, f.yr, f.yvvv, f.yvvr, f.nv, f.nr, f.nvvv, f.nvvr, f.nvrr, f.nrrr] {
+        for v in [
+            f.yv, f.yr, f.yvvv, f.yvvr, f.nv, f.nr, f.nvvv, f.nvvr, f.nvrr, f.nrrr,
+        ] {
             assert!((v - 1.0).abs() < 1e-3, "{v}");
         }
     }
@@ -346,7 +376,10 @@ mod tests {
         };
         let (full, _) = factors(&i, ValidityPolicy::Clamp, FactorSet::Full);
         let (lin, _) = factors(&i, ValidityPolicy::Clamp, FactorSet::Linear);
-        assert_eq!((lin.yv, lin.yr, lin.nv, lin.nr), (full.yv, full.yr, full.nv, full.nr));
+        assert_eq!(
+            (lin.yv, lin.yr, lin.nv, lin.nr),
+            (full.yv, full.yr, full.nv, full.nr)
+        );
         assert_eq!((lin.yvvr, lin.nvvv, lin.nvvr), (1.0, 1.0, 1.0));
     }
 }

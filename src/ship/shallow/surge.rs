@@ -32,7 +32,10 @@ pub fn resistance_factor(
     let c = CWD_BOX.apply(cwd, policy).max(0.0);
     let k0 = 1.0 + 0.97 * (-2.74 * c).exp();
     let k1 = 0.75 * (-4.875 * c).exp();
-    (0.125 + 0.875 * (k0 + 0.4 * (beam_m / draught_m) * k1), outside)
+    (
+        0.125 + 0.875 * (k0 + 0.4 * (beam_m / draught_m) * k1),
+        outside,
+    )
 }
 
 #[cfg(test)]
