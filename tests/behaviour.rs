@@ -28,7 +28,13 @@ fn deep_water_gives_factors_of_one() {
         assert_eq!(v.sensed.factors, Factors::DEEP, "{name}");
         assert_eq!(v.sensed.surge_factor, 1.0);
         assert_eq!(v.sensed.squat, 0.0);
-        assert_eq!(v.coefficients, ship.new_step_coefficients(), "{name}");
+        let deep = ship.new_step_coefficients();
+        let c = &v.coefficients;
+        assert_eq!(
+            (&c.x, &c.y, &c.n, c.resistance),
+            (&deep.x, &deep.y, &deep.n, deep.resistance),
+            "{name}"
+        );
         assert!(v.validity.is_clean());
     }
 }
@@ -244,5 +250,44 @@ fn shallow_water_reduces_drift_in_turns() {
             shallow.abs() < 0.7 * deep.abs(),
             "{name}: drift {shallow} vs deep {deep}"
         );
+    }
+}
+
+/// The RK4 path (rudder folded into the coefficients once per step) gives the same total force
+/// as the by-source evaluation, in deep and shallow water, for every hull model.
+#[test]
+fn folded_forces_equal_forces_by_source() {
+    for name in SHIPS {
+        let ship = library::load(name).unwrap();
+        for depth in [f64::INFINITY, 1.3 * ship.draught] {
+            let mut v = Vessel::new(name, ship.clone(), depth, ModelOptions::default());
+            for (i, delta) in [0.0, 0.2, -0.5].into_iter().enumerate() {
+                v.state[3] = ship.design_speed * (0.6 + 0.2 * i as f64);
+                v.sense(0.1);
+                let mut c = v.coefficients.clone();
+                ship.hold_rudder(delta, &mut c);
+                for (u, vv, r) in [
+                    (1.0, 0.0, 0.0),
+                    (5.0, -0.4, 0.01),
+                    (2.0, 0.3, -0.02),
+                    (-0.5, 0.1, 0.003),
+                ] {
+                    for n in [0.0, ship.design_rps, -0.5 * ship.design_rps] {
+                        let (by_source, _) = ship.forces(&c, u, vv, r, delta, n);
+                        let want = by_source.total();
+                        let (got, _) = ship.total_force(&c, [u, vv, r], delta, n);
+                        for k in 0..3 {
+                            let scale = want[k].abs().max(1.0);
+                            assert!(
+                                (got[k] - want[k]).abs() <= 1e-9 * scale,
+                                "{name} {k}: {} vs {}",
+                                got[k],
+                                want[k]
+                            );
+                        }
+                    }
+                }
+            }
+        }
     }
 }

@@ -41,15 +41,15 @@ impl Default for Fit {
 
 impl Fit {
     /// Thrust coefficient CT and VB^2 for advance speed `ua` (m/s), rev/s `n` and diameter `dp`.
-    #[inline]
+    #[inline(always)]
     pub fn ct(&self, ua: f64, n: f64, dp: f64) -> (f64, f64) {
         let vcp = 0.7 * std::f64::consts::PI * dp * n;
         let vb2 = ua * ua + vcp * vcp;
         if vb2 <= 0.0 {
             return (0.0, 0.0);
         }
-        let vb = vb2.sqrt();
-        let (cb, sb) = (vcp / vb, ua / vb);
+        let inv_vb = vb2.sqrt() * (1.0 / vb2);
+        let (cb, sb) = (vcp * inv_vb, ua * inv_vb);
         let ct = if cb >= self.cb_switch {
             self.ct0 + self.cct * cb + self.cst * sb
         } else {
@@ -59,7 +59,7 @@ impl Fit {
     }
 
     /// Open-water thrust, N (before thrust deduction).
-    #[inline]
+    #[inline(always)]
     pub fn thrust(&self, rho: f64, ua: f64, n: f64, dp: f64) -> f64 {
         let (ct, vb2) = self.ct(ua, n, dp);
         0.5 * rho * (std::f64::consts::PI * dp * dp / 4.0) * ct * vb2

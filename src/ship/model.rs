@@ -384,6 +384,7 @@ impl Ship {
                     r,
                     n,
                     delta,
+                    delta.sin_cos(),
                 );
                 let (mx, my) = (self.added[0], self.added[1]);
                 let cor = [
@@ -404,8 +405,87 @@ impl Ship {
         }
     }
 
+    /// Once per step, after the actuators: fold the held rudder angle into the coefficients
+    /// used by [`Self::total_force`].
+    pub fn hold_rudder(&self, delta: f64, c: &mut StepCoefficients) {
+        match &self.model {
+            HullModel::Polynomial { hull, .. } => hull.fold_rudder(delta, c),
+            HullModel::Mmg { .. } => {
+                if c.folded_for != Some((delta.to_bits(), 0)) {
+                    c.folded_for = Some((delta.to_bits(), 0));
+                    c.rudder_sin_cos = delta.sin_cos();
+                }
+            }
+        }
+    }
+
+    /// Total force of every source (Coriolis included) with the rudder angle held by
+    /// [`Self::hold_rudder`]: the RK4 path. Equal to `forces(..).total()` (tested); `delta` is
+    /// the held angle. Also returns whether the propeller was outside its measured quadrant.
+    #[inline(always)]
+    pub fn total_force(
+        &self,
+        c: &StepCoefficients,
+        nu: [f64; 3],
+        delta: f64,
+        n: f64,
+    ) -> ([f64; 3], bool) {
+        let [u, v, r] = nu;
+        let (m, xg) = (self.mass, self.xg);
+        match &self.model {
+            HullModel::Polynomial {
+                hull,
+                propeller,
+                coriolis,
+            } => {
+                let h = hull.forces_folded(c, self.q, self.lpp, nu);
+                let ua = u * (1.0 - propeller.wake_fraction);
+                let thrust = propeller.fit.thrust(self.rho, ua, n, propeller.diameter);
+                let xp = effective_thrust(thrust, propeller.thrust_deduction);
+                let t = match coriolis {
+                    CoriolisForm::RigidBodyOnLeft => [
+                        h[0] + xp + m * v * r + m * xg * r * r,
+                        h[1] - m * u * r,
+                        h[2] - m * xg * u * r,
+                    ],
+                    CoriolisForm::InCoefficients => [h[0] + xp, h[1], h[2]],
+                };
+                (t, false)
+            }
+            HullModel::Mmg {
+                hull,
+                propeller,
+                rudder,
+            } => {
+                let h = hull.forces(c, self.q, self.lpp, u, v, r);
+                let w = propeller.working(self.rho, self.lpp, u, v, r, n);
+                let rd = rudder.forces(
+                    self.rho,
+                    self.lpp,
+                    propeller.diameter,
+                    &w,
+                    u,
+                    v,
+                    r,
+                    n,
+                    delta,
+                    c.rudder_sin_cos,
+                );
+                let (mx, my) = (self.added[0], self.added[1]);
+                (
+                    [
+                        h[0] + rd[0] + w.x + (m + my) * v * r + xg * m * r * r,
+                        h[1] + rd[1] - (m + mx) * u * r,
+                        h[2] + rd[2] - xg * m * u * r,
+                    ],
+                    w.outside,
+                )
+            }
+        }
+    }
+
     /// Accelerations (du/dt, dv/dt, dr/dt) from total forces.
-    #[inline]
+    #[inline(always)]
     pub fn accelerations(&self, f: [f64; 3]) -> [f64; 3] {
         let mi = &self.mass_inv;
         [

@@ -35,6 +35,10 @@ pub struct Term {
     pub e: Exponents,
     /// Trim-correction slope b of (1 + b tau'), or 0.
     pub trim_b: f64,
+    /// Index of its (u, v, r) monomial in [`PolynomialHull::monomials`].
+    pub monomial: usize,
+    /// Slot of its Kijima factor in [`Factors::slots`] (`Factors::NONE` if uncorrected).
+    pub kijima: usize,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -42,6 +46,10 @@ pub struct PolynomialHull {
     pub x: Vec<Term>,
     pub y: Vec<Term>,
     pub n: Vec<Term>,
+    /// The distinct (u, v, r) exponents of every term of X, Y and N. The rudder angle is held
+    /// through a step, so its powers are folded into one coefficient triple per monomial once
+    /// per step, and the RK4 stages evaluate each monomial once for all three forces.
+    pub monomials: Vec<[usize; 3]>,
     pub prime: PrimeSystem,
     pub velocity: VelocityForm,
     /// U0, m/s (perturbation form only).
@@ -58,6 +66,15 @@ pub struct StepCoefficients {
     pub n: Vec<f64>,
     /// Resistance factor k in X_R = -k u|u| (polynomial) or R'0 (MMG), depth-corrected.
     pub resistance: f64,
+    /// Polynomial hulls: per monomial, the (X, Y, N) coefficients with this step's rudder angle
+    /// folded in (see [`PolynomialHull::fold_rudder`]); MMG: empty.
+    pub folded: Vec<[f64; 3]>,
+    /// sin and cos of this step's rudder angle (MMG).
+    pub rudder_sin_cos: (f64, f64),
+    /// Incremented by every update of the coefficients.
+    pub generation: u64,
+    /// (rudder angle bits, generation) of the last fold.
+    pub folded_for: Option<(u64, u64)>,
 }
 
 /// Leak a key for the lifetime of the program: ship models are loaded once per run, and the
@@ -75,7 +92,10 @@ impl PolynomialHull {
             let nv = find(&spec.n, (0, 1, 0, 0)).unwrap_or(0.0);
             if nv != 0.0 { -0.27 * yv / nv } else { 0.0 }
         };
-        let build = |force: char, table: &std::collections::BTreeMap<String, f64>| -> Vec<Term> {
+        let mut monomials: Vec<[usize; 3]> = Vec::new();
+        let mut build = |force: char,
+                         table: &std::collections::BTreeMap<String, f64>|
+         -> Vec<Term> {
             table
                 .iter()
                 .map(|(k, v)| {
@@ -99,15 +119,33 @@ impl PolynomialHull {
                         (TrimCorrection::Inoue1981, 'N', (0, 0, 1, 0)) => 0.3,
                         _ => 0.0,
                     };
+                    let m = [e.0 as usize, e.1 as usize, e.2 as usize];
+                    let monomial = monomials.iter().position(|x| *x == m).unwrap_or_else(|| {
+                        monomials.push(m);
+                        monomials.len() - 1
+                    });
+                    // Kijima corrects hull derivatives: rudder terms and surge are left alone.
+                    let kijima = if e.3 == 0 && force != 'X' {
+                        Factors::slot(force, e.1, e.2)
+                    } else {
+                        Factors::NONE
+                    };
                     Term {
                         key: intern(k),
                         coef,
                         e,
                         trim_b,
+                        monomial,
+                        kijima,
                     }
                 })
                 .collect()
         };
+        let (x, y, n) = (
+            build('X', &spec.x),
+            build('Y', &spec.y),
+            build('N', &spec.n),
+        );
         let resistance_k = match spec.resistance {
             // X'uu u'^2 (rho/2) V^2 L T with X'uu = -C_TL m' is R = C_TL m u^2 / L
             // (formulas.md section 3, note a).
@@ -115,9 +153,10 @@ impl PolynomialHull {
             ResistanceSpec::Calibrated => 0.0,
         };
         Self {
-            x: build('X', &spec.x),
-            y: build('Y', &spec.y),
-            n: build('N', &spec.n),
+            x,
+            y,
+            n,
+            monomials,
             prime: spec.prime_system,
             velocity: spec.velocity,
             reference_speed: spec.reference_speed_kn.map_or(0.0, crate::units::kn_to_ms),
@@ -131,25 +170,76 @@ impl PolynomialHull {
             y: vec![0.0; self.y.len()],
             n: vec![0.0; self.n.len()],
             resistance: self.resistance_k,
+            folded: vec![[0.0; 3]; self.monomials.len()],
+            rudder_sin_cos: (0.0, 1.0),
+            generation: 0,
+            folded_for: None,
         }
     }
 
     /// Once per step: trim corrections and shallow-water factors. No allocation.
     pub fn update(&self, f: &Factors, tau: f64, surge_factor: f64, out: &mut StepCoefficients) {
-        let apply = |force: char, terms: &[Term], out: &mut [f64]| {
+        let slots = f.slots();
+        for (terms, out) in [
+            (&self.x, &mut out.x),
+            (&self.y, &mut out.y),
+            (&self.n, &mut out.n),
+        ] {
             for (t, o) in terms.iter().zip(out.iter_mut()) {
-                let depth = if t.e.3 == 0 && force != 'X' {
-                    f.for_term(force, t.e.1, t.e.2)
-                } else {
-                    1.0
-                };
-                *o = t.coef * (1.0 + t.trim_b * tau) * depth;
+                *o = t.coef * (1.0 + t.trim_b * tau) * slots[t.kijima];
             }
-        };
-        apply('X', &self.x, &mut out.x);
-        apply('Y', &self.y, &mut out.y);
-        apply('N', &self.n, &mut out.n);
+        }
         out.resistance = self.resistance_k * surge_factor;
+        out.generation += 1;
+    }
+
+    /// Once per step, after the actuator: fold the rudder angle's powers into the monomial
+    /// coefficients. Skipped when neither the angle nor the coefficients changed since the
+    /// last fold (a held rudder). No allocation.
+    pub fn fold_rudder(&self, delta: f64, c: &mut StepCoefficients) {
+        if c.folded_for == Some((delta.to_bits(), c.generation)) {
+            return;
+        }
+        c.folded_for = Some((delta.to_bits(), c.generation));
+        let pd = powers(delta);
+        c.folded.iter_mut().for_each(|f| *f = [0.0; 3]);
+        for (k, (terms, coefs)) in [(&self.x, &c.x), (&self.y, &c.y), (&self.n, &c.n)]
+            .into_iter()
+            .enumerate()
+        {
+            for (t, coef) in terms.iter().zip(coefs.iter()) {
+                c.folded[t.monomial][k] += coef * pd[t.e.3 as usize];
+            }
+        }
+    }
+
+    /// Total hull force (rudder terms included, resistance included) from the folded
+    /// coefficients: the RK4 path. Equals the sum of the two parts of [`Self::forces`].
+    #[inline(always)]
+    pub fn forces_folded(&self, c: &StepCoefficients, q: f64, l: f64, nu: [f64; 3]) -> [f64; 3] {
+        let [u, v, r] = nu;
+        let vv = u * u + v * v;
+        let res = -c.resistance * u * u.abs();
+        if vv <= 1e-12 {
+            return [res, 0.0, 0.0];
+        }
+        // 1/V as sqrt(vv) * (1/vv): the square root and the division run side by side.
+        let inv = vv.sqrt() * (1.0 / vv);
+        let up = match self.velocity {
+            VelocityForm::Absolute => u * inv,
+            VelocityForm::Perturbation => (u - self.reference_speed) * inv,
+        };
+        let (pu, pv, pr) = (powers(up), powers(v * inv), powers(r * l * inv));
+        let (mut x, mut y, mut n) = (0.0, 0.0, 0.0);
+        for (m, k) in self.monomials.iter().zip(&c.folded) {
+            // Exponents are at most 4 (validated); `min` lets the compiler drop bounds checks.
+            let val = pu[m[0].min(4)] * pv[m[1].min(4)] * pr[m[2].min(4)];
+            x += k[0] * val;
+            y += k[1] * val;
+            n += k[2] * val;
+        }
+        let qf = q * vv;
+        [x * qf + res, y * qf, n * qf * l]
     }
 
     /// Hull forces split into (without rudder terms, rudder terms), in N and N m, plus the

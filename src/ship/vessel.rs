@@ -33,6 +33,52 @@ pub struct ModelOptions {
     pub shallow_factors: kijima::FactorSet,
 }
 
+/// sin and cos of psi0 + d from those of psi0: within an RK4 step the heading moves by r dt,
+/// a few thousandths of a radian, so the angle-addition formulas with a short Taylor series of
+/// d (error below 1e-15 for |d| < 0.02 rad) replace a libm call per stage.
+#[inline]
+fn sin_cos_near(psi: f64, psi0: f64, s0: f64, c0: f64) -> (f64, f64) {
+    let d = psi - psi0;
+    if d.abs() < 0.02 {
+        let d2 = d * d;
+        let sd = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0)));
+        let cd = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0));
+        (s0 * cd + c0 * sd, c0 * cd - s0 * sd)
+    } else {
+        psi.sin_cos()
+    }
+}
+
+/// The shallow-water factors are re-evaluated when the effective draught has moved by more
+/// than this since their last evaluation, m. A tenth of a micrometre changes no factor by more
+/// than 1e-6 (absolute, or relative for factors above 1; the steepest at H/T = 1.2 move about
+/// 10 per metre of draught; `sense_tolerance_is_negligible` tests it), and a vessel cruising at a
+/// held speed pays for its factors once.
+pub const SENSE_TOLERANCE_M: f64 = 1e-7;
+
+/// What `sense` remembers between steps: the depth-only part of the squat, and the effective
+/// draught and box flags of the last factor evaluation.
+#[derive(Debug, Clone, Copy)]
+struct SenseMemo {
+    depth: f64,
+    squat_box: barrass::Output,
+    teff: f64,
+    kijima_out: kijima::Outside,
+    surge_out: bool,
+}
+
+impl Default for SenseMemo {
+    fn default() -> Self {
+        Self {
+            depth: f64::NAN,
+            squat_box: barrass::open_water_box(0.7, 1.0, 1.0, f64::INFINITY),
+            teff: f64::NAN,
+            kijima_out: kijima::Outside::default(),
+            surge_out: false,
+        }
+    }
+}
+
 /// What a vessel sees of the water this step.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sensed {
@@ -44,6 +90,45 @@ pub struct Sensed {
     pub teff: f64,
     pub factors: kijima::Factors,
     pub surge_factor: f64,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sense_tolerance_is_negligible() {
+        let i = |t: f64| kijima::Input {
+            draught_m: t,
+            depth_m: 8.7 * 1.2,
+            beam_m: 26.0,
+            lpp_m: 120.0,
+            block_coefficient: 0.7,
+        };
+        let p = (ValidityPolicy::Extrapolate, kijima::FactorSet::Full);
+        let a = kijima::factors(&i(8.7), p.0, p.1).0.slots();
+        let b = kijima::factors(&i(8.7 + SENSE_TOLERANCE_M), p.0, p.1)
+            .0
+            .slots();
+        for (x, y) in a.iter().zip(b) {
+            assert!((x - y).abs() <= 1e-6 * x.abs().max(1.0), "{x} {y}");
+        }
+    }
+
+    #[test]
+    fn sin_cos_near_matches_libm() {
+        for psi0 in [0.0, 1.0, -2.5, 100.0] {
+            let (s0, c0) = f64::sin_cos(psi0);
+            for d in [0.0, 1e-4, -0.003, 0.0199, -0.0199, 0.5] {
+                let (s, c) = sin_cos_near(psi0 + d, psi0, s0, c0);
+                let (ws, wc) = (psi0 + d).sin_cos();
+                assert!(
+                    (s - ws).abs() < 2e-15 && (c - wc).abs() < 2e-15,
+                    "{psi0} {d}"
+                );
+            }
+        }
+    }
 }
 
 #[derive(Debug, Clone)]
@@ -63,6 +148,7 @@ pub struct Vessel {
     /// External forces (X, Y, N) held through the step: interaction models add here.
     pub external: [f64; 3],
     pub coefficients: StepCoefficients,
+    memo: SenseMemo,
     pub validity: ValidityTally,
     pub options: ModelOptions,
 }
@@ -93,6 +179,7 @@ impl Vessel {
             },
             external: [0.0; 3],
             coefficients,
+            memo: SenseMemo::default(),
             validity: ValidityTally::default(),
             options,
             ship,
@@ -108,64 +195,68 @@ impl Vessel {
     /// Stage 1: sense the water and fold it into this step's coefficients. `dt` is the time
     /// counted as spent outside a validity box if a model is.
     pub fn sense(&mut self, dt: f64) {
+        let speed = self.speed();
         let s = &self.ship;
         let depth = self.sensed.depth;
-        let sq = barrass::open_water(&barrass::Input {
-            speed_m_s: self.speed(),
-            block_coefficient: s.block_coefficient,
-            beam_m: s.beam,
-            draught_m: s.draught,
-            depth_m: depth,
-        });
-        if sq.outside_depth {
+        let memo = &mut self.memo;
+        if depth.to_bits() != memo.depth.to_bits() {
+            memo.squat_box = barrass::open_water_box(s.block_coefficient, s.beam, s.draught, depth);
+            memo.depth = depth;
+            memo.teff = f64::NAN;
+        }
+        let squat = barrass::squat_m(memo.squat_box.k, s.block_coefficient, speed, depth);
+        let teff = s.draught + squat;
+        // The factors move with Teff only; skip them when it has not moved (see SENSE_TOLERANCE_M).
+        if memo.teff.is_nan() || (teff - memo.teff).abs() > SENSE_TOLERANCE_M {
+            let (factors, out) = kijima::factors(
+                &kijima::Input {
+                    draught_m: teff,
+                    depth_m: depth,
+                    beam_m: s.beam,
+                    lpp_m: s.lpp,
+                    block_coefficient: s.block_coefficient,
+                },
+                self.options.validity,
+                self.options.shallow_factors,
+            );
+            let (surge_factor, surge_out) =
+                surge::resistance_factor(depth, squat, s.draught, s.beam, self.options.validity);
+            s.update_coefficients(
+                &factors,
+                s.trim / s.draught,
+                surge_factor,
+                &mut self.coefficients,
+            );
+            memo.teff = teff;
+            memo.kijima_out = out;
+            memo.surge_out = surge_out;
+            self.sensed.factors = factors;
+            self.sensed.surge_factor = surge_factor;
+        }
+        if memo.squat_box.outside_depth {
             self.validity.note(Model::BarrassSquat, "h_over_t", dt);
-        } else if sq.outside_cb {
+        } else if memo.squat_box.outside_cb {
             self.validity
                 .note(Model::BarrassSquat, "block_coefficient", dt);
         }
-        let teff = s.draught + sq.max_squat_m;
-        let (factors, out) = kijima::factors(
-            &kijima::Input {
-                draught_m: teff,
-                depth_m: depth,
-                beam_m: s.beam,
-                lpp_m: s.lpp,
-                block_coefficient: s.block_coefficient,
-            },
-            self.options.validity,
-            self.options.shallow_factors,
-        );
-        if out.depth {
+        if memo.kijima_out.depth {
             self.validity
                 .note(Model::KijimaShallowWater, "h_over_t", dt);
-        } else if out.block_coefficient && depth.is_finite() {
+        } else if memo.kijima_out.block_coefficient && depth.is_finite() {
             self.validity
                 .note(Model::KijimaShallowWater, "block_coefficient", dt);
         }
-        let (surge_factor, surge_out) = surge::resistance_factor(
-            depth,
-            sq.max_squat_m,
-            s.draught,
-            s.beam,
-            self.options.validity,
-        );
-        if surge_out {
+        if memo.surge_out {
             self.validity
                 .note(Model::ShallowSurgeResistance, "ukc_over_draught", dt);
         }
-        s.update_coefficients(
-            &factors,
-            s.trim / s.draught,
-            surge_factor,
-            &mut self.coefficients,
-        );
-        self.sensed = Sensed {
-            depth,
-            squat: sq.max_squat_m,
-            teff,
-            factors,
-            surge_factor,
-        };
+        self.sensed.squat = squat;
+        self.sensed.teff = teff;
+    }
+
+    /// Set the local depth, m (infinite: deep water); the next `sense` uses it.
+    pub fn set_depth(&mut self, depth: f64) {
+        self.sensed.depth = depth;
     }
 
     /// Forces at the current state, by source.
@@ -182,18 +273,17 @@ impl Vessel {
         self.rudder = ship.rudder.step(self.rudder_order, self.rudder, dt);
         self.rps = engine::step_rps(self.rps, self.rps_order, ship.rps_rate, dt)
             .clamp(-ship.max_rps, ship.max_rps);
+        ship.hold_rudder(self.rudder, &mut self.coefficients);
         let (delta, n, ext, c) = (self.rudder, self.rps, self.external, &self.coefficients);
+        let psi0 = self.state[2];
+        let (s0, c0) = psi0.sin_cos();
         let mut outside = false;
         let next = integrator.step(&self.state, dt, |x| {
             let [_, _, psi, u, v, r] = *x;
-            let (f, out) = ship.forces(c, u, v, r, delta, n);
+            let (f, out) = ship.total_force(c, [u, v, r], delta, n);
             outside |= out;
-            let mut t = f.total();
-            t[0] += ext[0];
-            t[1] += ext[1];
-            t[2] += ext[2];
-            let a = ship.accelerations(t);
-            let (s, co) = psi.sin_cos();
+            let a = ship.accelerations([f[0] + ext[0], f[1] + ext[1], f[2] + ext[2]]);
+            let (s, co) = sin_cos_near(psi, psi0, s0, c0);
             [u * co - v * s, u * s + v * co, r, a[0], a[1], a[2]]
         });
         if outside {

@@ -47,13 +47,20 @@ pub fn width_of_influence_m(block_coefficient: f64, beam_m: f64) -> f64 {
 /// B3 with a given blockage S.
 pub fn b3(block_coefficient: f64, blockage: f64, speed_m_s: f64) -> (f64, f64) {
     let k = (5.74 * blockage.powf(0.76)).clamp(1.0, 2.0);
-    let vk = ms_to_kn(speed_m_s.abs());
-    (k * block_coefficient * vk * vk / 100.0, k)
+    (squat_m(k, block_coefficient, speed_m_s, 0.0), k)
 }
 
 /// Open-water squat: the blockage comes from the width of influence. Deep water: no squat.
 pub fn open_water(i: &Input) -> Output {
-    if !i.depth_m.is_finite() {
+    let mut o = open_water_box(i.block_coefficient, i.beam_m, i.draught_m, i.depth_m);
+    o.max_squat_m = squat_m(o.k, i.block_coefficient, i.speed_m_s, i.depth_m);
+    o
+}
+
+/// The speed-independent part of [`open_water`]: K and the box flags, which depend on the
+/// depth only (a vessel evaluates them when its depth changes). `max_squat_m` is left 0.
+pub fn open_water_box(block_coefficient: f64, beam_m: f64, draught_m: f64, depth_m: f64) -> Output {
+    if !depth_m.is_finite() {
         return Output {
             max_squat_m: 0.0,
             k: 1.0,
@@ -61,14 +68,23 @@ pub fn open_water(i: &Input) -> Output {
             outside_depth: false,
         };
     }
-    let s = open_water_blockage(i.block_coefficient, i.beam_m, i.draught_m, i.depth_m);
-    let (z, k) = b3(i.block_coefficient, s, i.speed_m_s);
+    let s = open_water_blockage(block_coefficient, beam_m, draught_m, depth_m);
     Output {
-        max_squat_m: z,
-        k,
-        outside_cb: !CB_BOX.contains(i.block_coefficient),
-        outside_depth: !H_OVER_T_BOX.contains(i.depth_m / i.draught_m),
+        max_squat_m: 0.0,
+        k: (5.74 * s.powf(0.76)).clamp(1.0, 2.0),
+        outside_cb: !CB_BOX.contains(block_coefficient),
+        outside_depth: !H_OVER_T_BOX.contains(depth_m / draught_m),
     }
+}
+
+/// delta_max = K Cb Vk^2 / 100 for a known K; zero in deep water.
+#[inline]
+pub fn squat_m(k: f64, block_coefficient: f64, speed_m_s: f64, depth_m: f64) -> f64 {
+    if !depth_m.is_finite() {
+        return 0.0;
+    }
+    let vk = ms_to_kn(speed_m_s.abs());
+    k * block_coefficient * vk * vk / 100.0
 }
 
 /// S = B T / (FB H).

@@ -26,6 +26,10 @@ impl Hull {
             y: vec![0.0; 6],
             n: vec![0.0; 6],
             resistance: 0.0,
+            folded: Default::default(),
+            rudder_sin_cos: (0.0, 1.0),
+            generation: 0,
+            folded_for: None,
         };
         self.update(&Factors::DEEP, 1.0, &mut c);
         c

@@ -7,6 +7,7 @@
 //!   u(1-wP) sqrt(1 + 8 KT/(pi J^2)) = sqrt(uA^2 + 8 KT (n Dp)^2 / pi).
 //! Outside the first propeller quadrant (KT = 0 there, see propeller.rs) the slipstream term
 //! drops out and the rudder sees uR = eps uA.
+//! sin and cos of the rudder angle come in precomputed: the angle is held through a step.
 
 use super::propeller::Working;
 
@@ -42,6 +43,7 @@ impl Rudder {
         r: f64,
         n: f64,
         delta: f64,
+        delta_sin_cos: (f64, f64),
     ) -> [f64; 3] {
         let big_u = (u * u + v * v).sqrt();
         let (beta, rp) = if big_u > 1e-9 {
@@ -79,7 +81,7 @@ impl Rudder {
         };
         let alpha = delta - inflow;
         let fn_ = 0.5 * rho * self.area * (ur * ur + vr * vr) * self.f_alpha * alpha.sin();
-        let (s, c) = delta.sin_cos();
+        let (s, c) = delta_sin_cos;
         [
             -(1.0 - self.tr) * fn_ * s,
             -(1.0 + self.ah) * fn_ * c,

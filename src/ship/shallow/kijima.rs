@@ -101,24 +101,37 @@ impl Factors {
         nrrr: 1.0,
     };
 
+    /// The slot, in [`Self::slots`], of the factor for the sway (`force = 'Y'`) or yaw (`'N'`)
+    /// derivative with `nv` powers of v and `nr` powers of r; derivatives that Kijima does not
+    /// correct get [`Self::NONE`], whose factor is always 1.
+    pub fn slot(force: char, nv: u8, nr: u8) -> usize {
+        const PATTERNS: [(u8, u8); 6] = [(1, 0), (0, 1), (3, 0), (2, 1), (1, 2), (0, 3)];
+        let base = match force {
+            'Y' => 0,
+            'N' => 6,
+            _ => return Self::NONE,
+        };
+        PATTERNS
+            .iter()
+            .position(|p| *p == (nv, nr))
+            .map_or(Self::NONE, |i| base + i)
+    }
+
+    /// The slot whose factor is always 1.
+    pub const NONE: usize = 12;
+
+    /// The factors in slot order: Y v, r, vvv, vvr, vrr, rrr; N the same; then 1.
+    pub fn slots(&self) -> [f64; 13] {
+        [
+            self.yv, self.yr, self.yvvv, self.yvvr, self.yvrr, self.yrrr, self.nv, self.nr,
+            self.nvvv, self.nvvr, self.nvrr, self.nrrr, 1.0,
+        ]
+    }
+
     /// The factor for the sway (`force = 'Y'`) or yaw (`'N'`) derivative with `nv` powers of v
     /// and `nr` powers of r. Derivatives that Kijima does not correct get 1.
     pub fn for_term(&self, force: char, nv: u8, nr: u8) -> f64 {
-        match (force, nv, nr) {
-            ('Y', 1, 0) => self.yv,
-            ('Y', 0, 1) => self.yr,
-            ('Y', 3, 0) => self.yvvv,
-            ('Y', 2, 1) => self.yvvr,
-            ('Y', 1, 2) => self.yvrr,
-            ('Y', 0, 3) => self.yrrr,
-            ('N', 1, 0) => self.nv,
-            ('N', 0, 1) => self.nr,
-            ('N', 3, 0) => self.nvvv,
-            ('N', 2, 1) => self.nvvr,
-            ('N', 1, 2) => self.nvrr,
-            ('N', 0, 3) => self.nrrr,
-            _ => 1.0,
-        }
+        self.slots()[Self::slot(force, nv, nr)]
     }
 }
 
