@@ -1,6 +1,13 @@
 //! One vessel step (sense: squat and shallow-water factors; actuators; RK4 of the hull,
 //! propeller and rudder) for each hull model, in deep water and at H/T = 1.2. Criterion reports
 //! the throughput in elements per second, one element being one vessel-step.
+//!
+//! Two conditions per ship and depth:
+//! - `steady_turn`: a settled 20 deg turn, the steady state a cruising or turning vessel spends
+//!   most of its time in (speed, squat and rudder constant, so the shallow-water factors and the
+//!   folded rudder terms are reused from step to step);
+//! - `zigzag`: the rudder reversed every 60 s, so that speed, squat and rudder change at every
+//!   step and every per-step evaluation runs: the worst case.
 
 use std::hint::black_box;
 
@@ -8,7 +15,10 @@ use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use narrows::ship::{Integrator, ModelOptions, Vessel, library};
 use narrows::units::kn_to_ms;
 
-fn turning_vessel(name: &str, h_over_t: Option<f64>) -> Vessel {
+const SHIPS: [&str; 3] = ["thesis", "mariner", "kvlcc2"];
+const DEPTHS: [(&str, Option<f64>); 2] = [("deep", None), ("shallow_h_over_t_1.2", Some(1.2))];
+
+fn vessel(name: &str, h_over_t: Option<f64>, settle_steps: usize) -> Vessel {
     let ship = library::load(name).unwrap();
     let depth = h_over_t.map_or(f64::INFINITY, |r| r * ship.draught);
     let speed = if name == "kvlcc2" && h_over_t.is_some() {
@@ -22,22 +32,41 @@ fn turning_vessel(name: &str, h_over_t: Option<f64>) -> Vessel {
     v.rps = n;
     v.rps_order = n;
     v.rudder_order = 20f64.to_radians();
-    // Settle into the turn so that the benchmark measures a representative state.
-    for _ in 0..2000 {
+    for _ in 0..settle_steps {
         v.step(0.1, Integrator::Rk4).unwrap();
     }
     v
 }
 
-fn bench(c: &mut Criterion) {
-    let mut g = c.benchmark_group("vessel_step_rk4");
+fn steady_turn(c: &mut Criterion) {
+    let mut g = c.benchmark_group("steady_turn");
     g.throughput(Throughput::Elements(1));
-    for name in ["thesis", "mariner", "kvlcc2"] {
-        for (label, ht) in [("deep", None), ("shallow_h_over_t_1.2", Some(1.2))] {
-            let mut v = turning_vessel(name, ht);
+    for name in SHIPS {
+        for (label, ht) in DEPTHS {
+            // An hour of turning: speed, squat and rudder have settled.
+            let mut v = vessel(name, ht, 36_000);
+            g.bench_function(format!("{name}/{label}"), |b| {
+                b.iter(|| v.step(black_box(0.1), Integrator::Rk4).unwrap())
+            });
+        }
+    }
+    g.finish();
+}
+
+fn zigzag(c: &mut Criterion) {
+    let mut g = c.benchmark_group("zigzag");
+    g.throughput(Throughput::Elements(1));
+    for name in SHIPS {
+        for (label, ht) in DEPTHS {
+            let mut v = vessel(name, ht, 0);
+            let mut k = 0u32;
             g.bench_function(format!("{name}/{label}"), |b| {
                 b.iter(|| {
-                    v.step(black_box(0.1), Integrator::Rk4).unwrap();
+                    k += 1;
+                    if k.is_multiple_of(600) {
+                        v.rudder_order = -v.rudder_order;
+                    }
+                    v.step(black_box(0.1), Integrator::Rk4).unwrap()
                 })
             });
         }
@@ -45,5 +74,5 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench);
+criterion_group!(benches, steady_turn, zigzag);
 criterion_main!(benches);

@@ -12,7 +12,7 @@ pub fn kn_to_ms(kn: f64) -> f64 {
     kn * KNOT
 }
 pub fn ms_to_kn(ms: f64) -> f64 {
-    ms / KNOT
+    ms * (3600.0 / 1852.0)
 }
 pub fn deg(rad: f64) -> f64 {
     rad.to_degrees()

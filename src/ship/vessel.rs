@@ -33,9 +33,9 @@ pub struct ModelOptions {
     pub shallow_factors: kijima::FactorSet,
 }
 
-/// sin and cos of psi0 + d from those of psi0: within an RK4 step the heading moves by r dt,
-/// a few thousandths of a radian, so the angle-addition formulas with a short Taylor series of
-/// d (error below 1e-15 for |d| < 0.02 rad) replace a libm call per stage.
+/// sin and cos of psi0 + d from those of psi0: the angle-addition formulas with a short Taylor
+/// series of d (error below 1e-15 for |d| < 0.02 rad) replace a libm call per RK4 stage.
+/// Beyond 0.02 rad it falls back to libm.
 #[inline]
 fn sin_cos_near(psi: f64, psi0: f64, s0: f64, c0: f64) -> (f64, f64) {
     let d = psi - psi0;
@@ -55,6 +55,10 @@ fn sin_cos_near(psi: f64, psi0: f64, s0: f64, c0: f64) -> (f64, f64) {
 /// 10 per metre of draught; `sense_tolerance_is_negligible` tests it), and a vessel cruising at a
 /// held speed pays for its factors once.
 pub const SENSE_TOLERANCE_M: f64 = 1e-7;
+
+/// How far the heading may move from its sin/cos anchor before the anchor is renewed, rad.
+/// Below the 0.02 rad of [`sin_cos_near`]'s series, with room for the RK4 stages of a step.
+const HEADING_ANCHOR_RAD: f64 = 0.01;
 
 /// What `sense` remembers between steps: the depth-only part of the squat, and the effective
 /// draught and box flags of the last factor evaluation.
@@ -149,6 +153,8 @@ pub struct Vessel {
     pub external: [f64; 3],
     pub coefficients: StepCoefficients,
     memo: SenseMemo,
+    /// (psi, sin psi, cos psi) at the last anchor.
+    heading_anchor: (f64, f64, f64),
     pub validity: ValidityTally,
     pub options: ModelOptions,
 }
@@ -180,6 +186,7 @@ impl Vessel {
             external: [0.0; 3],
             coefficients,
             memo: SenseMemo::default(),
+            heading_anchor: (0.0, 0.0, 1.0),
             validity: ValidityTally::default(),
             options,
             ship,
@@ -275,15 +282,21 @@ impl Vessel {
             .clamp(-ship.max_rps, ship.max_rps);
         ship.hold_rudder(self.rudder, &mut self.coefficients);
         let (delta, n, ext, c) = (self.rudder, self.rps, self.external, &self.coefficients);
+        // Heading sin and cos come from an exact anchor within HEADING_ANCHOR_RAD of the
+        // heading (re-anchored when the ship has turned further), by angle addition.
         let psi0 = self.state[2];
-        let (s0, c0) = psi0.sin_cos();
+        if (psi0 - self.heading_anchor.0).abs() >= HEADING_ANCHOR_RAD {
+            let (s, c) = psi0.sin_cos();
+            self.heading_anchor = (psi0, s, c);
+        }
+        let (psi_a, s0, c0) = self.heading_anchor;
         let mut outside = false;
         let next = integrator.step(&self.state, dt, |x| {
             let [_, _, psi, u, v, r] = *x;
             let (f, out) = ship.total_force(c, [u, v, r], delta, n);
             outside |= out;
             let a = ship.accelerations([f[0] + ext[0], f[1] + ext[1], f[2] + ext[2]]);
-            let (s, co) = sin_cos_near(psi, psi0, s0, c0);
+            let (s, co) = sin_cos_near(psi, psi_a, s0, c0);
             [u * co - v * s, u * s + v * co, r, a[0], a[1], a[2]]
         });
         if outside {

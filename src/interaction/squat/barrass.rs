@@ -84,7 +84,7 @@ pub fn squat_m(k: f64, block_coefficient: f64, speed_m_s: f64, depth_m: f64) -> 
         return 0.0;
     }
     let vk = ms_to_kn(speed_m_s.abs());
-    k * block_coefficient * vk * vk / 100.0
+    k * block_coefficient * vk * vk * 0.01
 }
 
 /// S = B T / (FB H).

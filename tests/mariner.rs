@@ -63,3 +63,32 @@ fn mariner_nomoto_k_and_t() {
     // Positive narrows rudder turns the Mariner to starboard.
     assert!(k > 0.0);
 }
+
+/// The 35 deg turning circle against Fossen's own model: MSS `mariner.m` integrated
+/// independently (RK4, dt = 0.1 s, from U0 = 7.7175 m/s, its 40 deg / 5 deg/s rudder) gives,
+/// to starboard, advance 570.2 m and tactical diameter 1029.2 m; to port 596.7 m and 1070.3 m.
+/// narrows's port differs in surge only (explicit propeller and calibrated resistance instead of
+/// the net Xu, Xuu, Xuuu curve), so the geometry agrees to a few per cent.
+#[test]
+fn mariner_turning_matches_fossen_model() {
+    use narrows::manoeuvre::{Setup, turning};
+    let ship = library::load("mariner").unwrap();
+    let setup = Setup::design(ship);
+    for (rudder, advance, td) in [(35.0, 570.2, 1029.2), (-35.0, 596.7, 1070.3)] {
+        let t = turning::run(&setup, rudder, "test").unwrap();
+        println!(
+            "rudder {rudder}: advance {:.1} m (Fossen {advance}), TD {:.1} m (Fossen {td})",
+            t.advance_m, t.tactical_diameter_m
+        );
+        assert!(
+            (t.advance_m - advance).abs() / advance < 0.01,
+            "advance {}",
+            t.advance_m
+        );
+        assert!(
+            (t.tactical_diameter_m - td).abs() / td < 0.03,
+            "TD {}",
+            t.tactical_diameter_m
+        );
+    }
+}
