@@ -75,6 +75,18 @@ pub struct FourQuadrantPropeller {
     pub thrust_deduction: f64,
 }
 
+impl FourQuadrantPropeller {
+    /// Effective thrust Xp at surge speed `u` and `n` rev/s, N (eqs 2.9-2.10).
+    #[inline(always)]
+    pub fn surge_force(&self, rho: f64, u: f64, n: f64) -> f64 {
+        let ua = u * (1.0 - self.wake_fraction);
+        effective_thrust(
+            self.fit.thrust(rho, ua, n, self.diameter),
+            self.thrust_deduction,
+        )
+    }
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct Ship {
     pub name: String,
@@ -327,10 +339,8 @@ impl Ship {
         }
     }
 
-    /// Forces at a state. `n` in rev/s, `delta` in rad. Also returns whether the propeller was
-    /// evaluated outside its measured quadrant.
-    #[inline]
-    #[allow(clippy::too_many_arguments)]
+    /// Forces at a state, by source. `n` in rev/s, `delta` in rad. Also returns whether the
+    /// propeller was evaluated outside its measured quadrant.
     pub fn forces(
         &self,
         c: &StepCoefficients,
@@ -340,32 +350,32 @@ impl Ship {
         delta: f64,
         n: f64,
     ) -> (Forces, bool) {
-        let (m, xg) = (self.mass, self.xg);
+        self.forces_by_source(c, [u, v, r], delta, delta.sin_cos(), n)
+    }
+
+    #[inline(always)]
+    fn forces_by_source(
+        &self,
+        c: &StepCoefficients,
+        nu: [f64; 3],
+        delta: f64,
+        delta_sin_cos: (f64, f64),
+        n: f64,
+    ) -> (Forces, bool) {
+        let [u, v, r] = nu;
+        let coriolis = self.coriolis(nu);
         match &self.model {
             HullModel::Polynomial {
-                hull,
-                propeller,
-                coriolis,
+                hull, propeller, ..
             } => {
-                let (h, rud) = hull.forces(c, self.q, self.lpp, [u, v, r], delta);
-                let ua = u * (1.0 - propeller.wake_fraction);
-                let thrust = propeller.fit.thrust(self.rho, ua, n, propeller.diameter);
-                let xp = effective_thrust(thrust, propeller.thrust_deduction);
-                let cor = match coriolis {
-                    CoriolisForm::RigidBodyOnLeft => {
-                        [m * v * r + m * xg * r * r, -m * u * r, -m * xg * u * r]
-                    }
-                    CoriolisForm::InCoefficients => [0.0; 3],
+                let (h, rud) = hull.forces(c, self.q, self.lpp, nu, delta);
+                let forces = Forces {
+                    hull: h,
+                    rudder: rud,
+                    propeller: [propeller.surge_force(self.rho, u, n), 0.0, 0.0],
+                    coriolis,
                 };
-                (
-                    Forces {
-                        hull: h,
-                        rudder: rud,
-                        propeller: [xp, 0.0, 0.0],
-                        coriolis: cor,
-                    },
-                    false,
-                )
+                (forces, false)
             }
             HullModel::Mmg {
                 hull,
@@ -384,23 +394,39 @@ impl Ship {
                     r,
                     n,
                     delta,
-                    delta.sin_cos(),
+                    delta_sin_cos,
                 );
+                let forces = Forces {
+                    hull: h,
+                    rudder: rud,
+                    propeller: [w.x, 0.0, 0.0],
+                    coriolis,
+                };
+                (forces, w.outside)
+            }
+        }
+    }
+
+    /// The Coriolis and centripetal terms of the model's form, moved to the right-hand side.
+    #[inline(always)]
+    fn coriolis(&self, [u, v, r]: [f64; 3]) -> [f64; 3] {
+        let (m, xg) = (self.mass, self.xg);
+        match &self.model {
+            HullModel::Polynomial {
+                coriolis: CoriolisForm::RigidBodyOnLeft,
+                ..
+            } => [m * v * r + m * xg * r * r, -m * u * r, -m * xg * u * r],
+            HullModel::Polynomial {
+                coriolis: CoriolisForm::InCoefficients,
+                ..
+            } => [0.0; 3],
+            HullModel::Mmg { .. } => {
                 let (mx, my) = (self.added[0], self.added[1]);
-                let cor = [
+                [
                     (m + my) * v * r + xg * m * r * r,
                     -(m + mx) * u * r,
                     -xg * m * u * r,
-                ];
-                (
-                    Forces {
-                        hull: h,
-                        rudder: rud,
-                        propeller: [w.x, 0.0, 0.0],
-                        coriolis: cor,
-                    },
-                    w.outside,
-                )
+                ]
             }
         }
     }
@@ -430,56 +456,18 @@ impl Ship {
         delta: f64,
         n: f64,
     ) -> ([f64; 3], bool) {
-        let [u, v, r] = nu;
-        let (m, xg) = (self.mass, self.xg);
         match &self.model {
             HullModel::Polynomial {
-                hull,
-                propeller,
-                coriolis,
+                hull, propeller, ..
             } => {
                 let h = hull.forces_folded(c, self.q, self.lpp, nu);
-                let ua = u * (1.0 - propeller.wake_fraction);
-                let thrust = propeller.fit.thrust(self.rho, ua, n, propeller.diameter);
-                let xp = effective_thrust(thrust, propeller.thrust_deduction);
-                let t = match coriolis {
-                    CoriolisForm::RigidBodyOnLeft => [
-                        h[0] + xp + m * v * r + m * xg * r * r,
-                        h[1] - m * u * r,
-                        h[2] - m * xg * u * r,
-                    ],
-                    CoriolisForm::InCoefficients => [h[0] + xp, h[1], h[2]],
-                };
-                (t, false)
+                let xp = propeller.surge_force(self.rho, nu[0], n);
+                let cor = self.coriolis(nu);
+                ([h[0] + xp + cor[0], h[1] + cor[1], h[2] + cor[2]], false)
             }
-            HullModel::Mmg {
-                hull,
-                propeller,
-                rudder,
-            } => {
-                let h = hull.forces(c, self.q, self.lpp, u, v, r);
-                let w = propeller.working(self.rho, self.lpp, u, v, r, n);
-                let rd = rudder.forces(
-                    self.rho,
-                    self.lpp,
-                    propeller.diameter,
-                    &w,
-                    u,
-                    v,
-                    r,
-                    n,
-                    delta,
-                    c.rudder_sin_cos,
-                );
-                let (mx, my) = (self.added[0], self.added[1]);
-                (
-                    [
-                        h[0] + rd[0] + w.x + (m + my) * v * r + xg * m * r * r,
-                        h[1] + rd[1] - (m + mx) * u * r,
-                        h[2] + rd[2] - xg * m * u * r,
-                    ],
-                    w.outside,
-                )
+            HullModel::Mmg { .. } => {
+                let (f, out) = self.forces_by_source(c, nu, delta, c.rudder_sin_cos, n);
+                (f.total(), out)
             }
         }
     }
