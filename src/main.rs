@@ -8,7 +8,7 @@ use anyhow::Context;
 use clap::{Parser, Subcommand, ValueEnum};
 
 use narrows::manoeuvre::report::Report;
-use narrows::manoeuvre::{self, Setup, check_depth};
+use narrows::manoeuvre::{self, Kind, Orders, Setup, check_depth};
 use narrows::record::csv::{write_atomic, write_track};
 use narrows::scenario::Scenario;
 use narrows::ship::shallow::kijima::FactorSet;
@@ -50,14 +50,6 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-enum Kind {
-    Turning,
-    Zigzag,
-    InitialTurning,
-    Stopping,
 }
 
 #[derive(clap::Args)]
@@ -229,29 +221,12 @@ fn manoeuvre_cmd(a: ManoeuvreArgs) -> anyhow::Result<()> {
         )
         .into());
     }
-    let src = "--speed-kn";
-    let report = match a.kind {
-        Kind::Turning => Report::Turning(manoeuvre::turning::run(
-            &setup,
-            a.rudder_deg.unwrap_or(35.0),
-            src,
-        )?),
-        Kind::Zigzag => {
-            let r = a.rudder_deg.unwrap_or(10.0);
-            Report::Zigzag(manoeuvre::zigzag::run(
-                &setup,
-                r,
-                a.heading_check_deg.unwrap_or(r.abs()),
-                src,
-            )?)
-        }
-        Kind::InitialTurning => Report::InitialTurning(manoeuvre::initial_turning::run(
-            &setup,
-            a.rudder_deg.unwrap_or(10.0),
-            src,
-        )?),
-        Kind::Stopping => Report::Stopping(manoeuvre::stopping::run(&setup, a.astern_rpm, src)?),
+    let orders = Orders {
+        rudder_deg: a.rudder_deg,
+        heading_check_deg: a.heading_check_deg,
+        astern_rpm: a.astern_rpm,
     };
+    let report = manoeuvre::run(a.kind, &setup, &orders, "--speed-kn")?;
     if let Some(p) = &a.track {
         write_track(p, report.track())
             .with_context(|| format!("writing the track {}", p.display()))?;

@@ -83,6 +83,54 @@ impl Setup {
     }
 }
 
+/// Which standard manoeuvre.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "snake_case")]
+pub enum Kind {
+    Turning,
+    Zigzag,
+    InitialTurning,
+    Stopping,
+}
+
+/// The orders of a manoeuvre; what is left out takes the standard's value: 35 deg rudder for
+/// turning, 10 deg for zig-zag and initial turning, a heading check equal to the rudder angle,
+/// and full astern at minus the design rpm.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Orders {
+    pub rudder_deg: Option<f64>,
+    pub heading_check_deg: Option<f64>,
+    pub astern_rpm: Option<f64>,
+}
+
+/// Run one manoeuvre. `speed_src` names where the approach speed came from, for errors.
+pub fn run(
+    kind: Kind,
+    setup: &Setup,
+    orders: &Orders,
+    speed_src: &str,
+) -> Result<report::Report, crate::Error> {
+    use report::Report;
+    Ok(match kind {
+        Kind::Turning => Report::Turning(turning::run(
+            setup,
+            orders.rudder_deg.unwrap_or(35.0),
+            speed_src,
+        )?),
+        Kind::Zigzag => {
+            let a = orders.rudder_deg.unwrap_or(10.0);
+            let check = orders.heading_check_deg.unwrap_or(a.abs());
+            Report::Zigzag(zigzag::run(setup, a, check, speed_src)?)
+        }
+        Kind::InitialTurning => Report::InitialTurning(initial_turning::run(
+            setup,
+            orders.rudder_deg.unwrap_or(10.0),
+            speed_src,
+        )?),
+        Kind::Stopping => Report::Stopping(stopping::run(setup, orders.astern_rpm, speed_src)?),
+    })
+}
+
 /// Depth must be positive, finite or deep, and greater than the draught.
 pub fn check_depth(depth_m: f64, draught_m: f64, source: &str) -> Result<(), InputError> {
     if depth_m.is_nan() || depth_m <= 0.0 {

@@ -34,7 +34,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Checker, Error, InputError};
 use crate::manoeuvre::report::Report;
-use crate::manoeuvre::{self, Setup};
+use crate::manoeuvre::{self, Kind, Orders, Setup};
 use crate::ship::shallow::kijima::FactorSet;
 use crate::ship::{Integrator, ModelOptions, library};
 use crate::units::kn_to_ms;
@@ -72,15 +72,6 @@ pub struct Settings {
 
 fn default_dt() -> f64 {
     0.1
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Kind {
-    Turning,
-    Zigzag,
-    InitialTurning,
-    Stopping,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -216,31 +207,12 @@ impl Scenario {
                 ship,
             };
             setup.validate(&field("depth_m"), &field("speed_kn"), &field("dt_s"))?;
-            let src = field("speed_kn");
-            let report = match m.kind {
-                Kind::Turning => Report::Turning(manoeuvre::turning::run(
-                    &setup,
-                    m.rudder_deg.unwrap_or(35.0),
-                    &src,
-                )?),
-                Kind::Zigzag => {
-                    let a = m.rudder_deg.unwrap_or(10.0);
-                    Report::Zigzag(manoeuvre::zigzag::run(
-                        &setup,
-                        a,
-                        m.heading_check_deg.unwrap_or(a.abs()),
-                        &src,
-                    )?)
-                }
-                Kind::InitialTurning => Report::InitialTurning(manoeuvre::initial_turning::run(
-                    &setup,
-                    m.rudder_deg.unwrap_or(10.0),
-                    &src,
-                )?),
-                Kind::Stopping => {
-                    Report::Stopping(manoeuvre::stopping::run(&setup, m.astern_rpm, &src)?)
-                }
+            let orders = Orders {
+                rudder_deg: m.rudder_deg,
+                heading_check_deg: m.heading_check_deg,
+                astern_rpm: m.astern_rpm,
             };
+            let report = manoeuvre::run(m.kind, &setup, &orders, &field("speed_kn"))?;
             out.push((m.name.clone(), report));
         }
         Ok(out)
