@@ -8,7 +8,7 @@ use anyhow::Context;
 use clap::{Parser, Subcommand, ValueEnum};
 
 use narrows::manoeuvre::report::Report;
-use narrows::manoeuvre::{self, Kind, Orders, Setup, check_depth};
+use narrows::manoeuvre::{self, Kind, Orders, Setup};
 use narrows::record::csv::{write_atomic, write_track};
 use narrows::scenario::Scenario;
 use narrows::ship::shallow::kijima::FactorSet;
@@ -191,7 +191,6 @@ fn manoeuvre_cmd(a: ManoeuvreArgs) -> anyhow::Result<()> {
     } else {
         "--depth-m"
     };
-    check_depth(depth, ship.draught, depth_flag)?;
     let setup = Setup {
         depth_m: depth,
         speed_m_s: a.speed_kn.map_or(ship.design_speed, kn_to_ms),

@@ -291,3 +291,44 @@ fn folded_forces_equal_forces_by_source() {
         }
     }
 }
+
+/// Every step outside a model's box is counted, with its time: the Mariner's Cb (0.584) is
+/// outside the Kijima box in any finite depth (H/T = 2 keeps H/Teff inside the depth box
+/// despite its 1.3 m of squat at 15 kn); H/T = 1.1 is outside the depth box too, and
+/// there `clamp` and `extrapolate` give different factors. Deep water counts nothing.
+#[test]
+fn validity_exceedances_are_counted_per_step() {
+    use narrows::validity::Model;
+    let ship = library::load("mariner").unwrap();
+    let run = |depth: f64, policy: ValidityPolicy| {
+        let options = ModelOptions {
+            validity: policy,
+            ..ModelOptions::default()
+        };
+        let mut v = Vessel::new("m", ship.clone(), depth, options);
+        v.state[3] = ship.design_speed;
+        v.rps = ship.design_rps;
+        v.rps_order = ship.design_rps;
+        for _ in 0..250 {
+            v.step(0.2, Integrator::Rk4).unwrap();
+        }
+        v
+    };
+    let v = run(2.0 * ship.draught, ValidityPolicy::Clamp);
+    let k = v.validity.get(Model::KijimaShallowWater);
+    assert_eq!(k.steps, 250);
+    assert!((k.time_s - 50.0).abs() < 1e-9);
+    assert_eq!(k.first_input, Some("block_coefficient"));
+    assert!(
+        run(f64::INFINITY, ValidityPolicy::Clamp)
+            .validity
+            .is_clean()
+    );
+    let clamped = run(1.1 * ship.draught, ValidityPolicy::Clamp);
+    let extra = run(1.1 * ship.draught, ValidityPolicy::Extrapolate);
+    assert_eq!(
+        clamped.validity.get(Model::KijimaShallowWater).first_input,
+        Some("h_over_t")
+    );
+    assert!(extra.sensed.factors.yv > clamped.sensed.factors.yv);
+}

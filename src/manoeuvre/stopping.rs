@@ -66,10 +66,8 @@ pub fn run(setup: &Setup, astern_rpm: Option<f64>, speed_src: &str) -> Result<St
         )));
     };
     let l = setup.ship.lpp;
-    let why = (!setup.depth_m.is_finite()).then_some(()).map_or(
-        Some("the standard applies in deep, unrestricted water".to_string()),
-        |_| None,
-    );
+    // The stopping criterion has no rudder angle: only the depth can take it out of scope.
+    let why = imo::conditions_note(!setup.depth_m.is_finite(), 0.0, 0.0);
     Ok(Stopping {
         manoeuvre: "stopping",
         conditions: Conditions::of(&run),

@@ -92,7 +92,7 @@ pub struct Ship {
     pub name: String,
     pub description: String,
     pub source: String,
-    /// The ship file text it was built from (for reports and the run log).
+    /// The ship file it was built from (for reports and the run log).
     pub file: ShipFile,
     pub lpp: f64,
     pub beam: f64,

@@ -26,10 +26,10 @@ use super::spec::{
 };
 
 /// One term c u'^a v'^b r'^c dR^e of a force polynomial.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Term {
     /// The key as written in the ship file.
-    pub key: &'static str,
+    pub key: String,
     /// Coefficient after rudder sign, kappa and K_R (before trim and depth corrections).
     pub coef: f64,
     pub e: Exponents,
@@ -75,12 +75,6 @@ pub struct StepCoefficients {
     pub generation: u64,
     /// (rudder angle bits, generation) of the last fold.
     pub folded_for: Option<(u64, u64)>,
-}
-
-/// Leak a key for the lifetime of the program: ship models are loaded once per run, and the
-/// names are wanted in reports.
-fn intern(s: &str) -> &'static str {
-    Box::leak(s.to_string().into_boxed_str())
 }
 
 impl PolynomialHull {
@@ -131,7 +125,7 @@ impl PolynomialHull {
                         Factors::NONE
                     };
                     Term {
-                        key: intern(k),
+                        key: k.clone(),
                         coef,
                         e,
                         trim_b,

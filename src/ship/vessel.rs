@@ -240,25 +240,30 @@ impl Vessel {
             self.sensed.factors = factors;
             self.sensed.surge_factor = surge_factor;
         }
-        if memo.squat_box.outside_depth {
-            self.validity.note(Model::BarrassSquat, "h_over_t", dt);
-        } else if memo.squat_box.outside_cb {
-            self.validity
-                .note(Model::BarrassSquat, "block_coefficient", dt);
-        }
-        if memo.kijima_out.depth {
-            self.validity
-                .note(Model::KijimaShallowWater, "h_over_t", dt);
-        } else if memo.kijima_out.block_coefficient && depth.is_finite() {
-            self.validity
-                .note(Model::KijimaShallowWater, "block_coefficient", dt);
-        }
-        if memo.surge_out {
-            self.validity
-                .note(Model::ShallowSurgeResistance, "ukc_over_draught", dt);
+        // A sense with dt = 0 (setting up, solving the approach rpm) is not a step of the run.
+        if dt > 0.0 {
+            self.note_exceedances(dt);
         }
         self.sensed.squat = squat;
         self.sensed.teff = teff;
+    }
+
+    fn note_exceedances(&mut self, dt: f64) {
+        let (memo, depth) = (&self.memo, self.sensed.depth);
+        let t = &mut self.validity;
+        if memo.squat_box.outside_depth {
+            t.note(Model::BarrassSquat, "h_over_t", dt);
+        } else if memo.squat_box.outside_cb {
+            t.note(Model::BarrassSquat, "block_coefficient", dt);
+        }
+        if memo.kijima_out.depth {
+            t.note(Model::KijimaShallowWater, "h_over_t", dt);
+        } else if memo.kijima_out.block_coefficient && depth.is_finite() {
+            t.note(Model::KijimaShallowWater, "block_coefficient", dt);
+        }
+        if memo.surge_out {
+            t.note(Model::ShallowSurgeResistance, "ukc_over_draught", dt);
+        }
     }
 
     /// Set the local depth, m (infinite: deep water); the next `sense` uses it.
