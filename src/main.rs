@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::Context;
-use clap::{Parser, Subcommand, ValueEnum};
+use clap::{Parser, Subcommand};
 
 use narrows::manoeuvre::report::Report;
 use narrows::manoeuvre::{self, Kind, Orders, Setup};
@@ -54,6 +54,7 @@ enum Command {
 
 #[derive(clap::Args)]
 struct ManoeuvreArgs {
+    /// Which manoeuvre (IMO MSC.137(76)).
     kind: Kind,
     /// A bundled ship name (`narrows ships`) or a ship TOML file.
     #[arg(long)]
@@ -76,11 +77,12 @@ struct ManoeuvreArgs {
     /// Time step, s.
     #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
     dt: f64,
+    /// Fixed-step integrator (Euler reproduces the thesis).
     #[arg(long, value_enum, default_value_t = Integrator::Rk4)]
     integrator: Integrator,
     /// What empirical models do outside their fitted range.
-    #[arg(long, value_enum, default_value_t = Policy::Clamp)]
-    validity: Policy,
+    #[arg(long, value_enum, default_value_t = ValidityPolicy::Clamp)]
+    validity: ValidityPolicy,
     /// Which Kijima shallow-water factors apply.
     #[arg(long, value_enum, default_value_t = FactorSet::Full)]
     shallow_factors: FactorSet,
@@ -93,12 +95,6 @@ struct ManoeuvreArgs {
     /// Write the track to this CSV file.
     #[arg(long, value_name = "TRACK.csv")]
     track: Option<PathBuf>,
-}
-
-#[derive(Clone, Copy, ValueEnum)]
-enum Policy {
-    Clamp,
-    Extrapolate,
 }
 
 fn main() -> ExitCode {
@@ -197,10 +193,7 @@ fn manoeuvre_cmd(a: ManoeuvreArgs) -> anyhow::Result<()> {
         dt_s: a.dt,
         integrator: a.integrator,
         options: ModelOptions {
-            validity: match a.validity {
-                Policy::Clamp => ValidityPolicy::Clamp,
-                Policy::Extrapolate => ValidityPolicy::Extrapolate,
-            },
+            validity: a.validity,
             shallow_factors: a.shallow_factors,
         },
         ship,

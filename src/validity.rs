@@ -10,7 +10,7 @@
 use serde::{Deserialize, Serialize};
 
 /// What a model does with inputs outside its fitted box.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "snake_case")]
 pub enum ValidityPolicy {
     /// Evaluate at the nearest point of the box (the default).
