@@ -224,7 +224,7 @@ impl Ship {
         let model = match (&file.hull, pr.model) {
             (HullSpec::Polynomial(h), PropellerModelSpec::FourQuadrant { wake_fraction, fit }) => {
                 HullModel::Polynomial {
-                    hull: PolynomialHull::from_spec(h, mass, l),
+                    hull: PolynomialHull::from_spec(h, mass, l, mass / sm, xg / l),
                     propeller: FourQuadrantPropeller {
                         fit: fit.unwrap_or_default(),
                         diameter: pr.diameter_m,

@@ -13,6 +13,12 @@
 //!   N'r, and the Kijima shallow-water factor chosen by the term's (v, r) exponents. Terms with a
 //!   rudder angle are not corrected by Kijima (it corrects hull derivatives), and u exponents are
 //!   ignored in the choice, so the Mariner's Yvu shares Yv's factor.
+//! - `coriolis = "in_coefficients"` hulls (Fossen's Mariner) carry the rigid-body Coriolis
+//!   terms inside their totals: X'vr = m', X'rr = m' x'G, Y'r and Y'ur contain -m', N'r and N'ur
+//!   contain -m' x'G (u/U = U0/U + u' ~ 1 + u' in the perturbation form; only the `ur` terms in
+//!   the absolute form). Kappa, trim and depth corrections act on the hydrodynamic part only,
+//!   coef = rigid + correction * (total - rigid): the Kijima factors are for hydrodynamic
+//!   derivatives, and a depth must not rescale the centripetal force m u r.
 //! - The surge resistance is explicit: X_R = -k u|u|, with k from C_TL (X'uu = -C_TL m') or
 //!   calibrated to self-propulsion at the design point, times the shallow-water surge factor.
 //!
@@ -21,8 +27,8 @@
 
 use super::shallow::kijima::Factors;
 use super::spec::{
-    Exponents, PolynomialSpec, PrimeSystem, ResistanceSpec, TrimCorrection, VelocityForm,
-    parse_monomial,
+    CoriolisForm, Exponents, PolynomialSpec, PrimeSystem, ResistanceSpec, TrimCorrection,
+    VelocityForm, parse_monomial,
 };
 
 /// One term c u'^a v'^b r'^c dR^e of a force polynomial.
@@ -35,6 +41,8 @@ pub struct Term {
     pub e: Exponents,
     /// Trim-correction slope b of (1 + b tau'), or 0.
     pub trim_b: f64,
+    /// The rigid-body part inside a total coefficient (`in_coefficients` hulls), else 0.
+    pub rigid: f64,
     /// Index of its (u, v, r) monomial in [`PolynomialHull::monomials`].
     pub monomial: usize,
     /// Slot of its Kijima factor in [`Factors::slots`] (`Factors::NONE` if uncorrected).
@@ -78,9 +86,34 @@ pub struct StepCoefficients {
 }
 
 impl PolynomialHull {
-    /// Build from the ship file; `mass_kg` and `lpp_m` dimension the C_TL resistance.
-    pub fn from_spec(spec: &PolynomialSpec, mass_kg: f64, lpp_m: f64) -> Self {
+    /// Build from the ship file; `mass_kg` and `lpp_m` dimension the C_TL resistance, and
+    /// `m_prime`, `xg_prime` (mass and CG in the hull's prime system) locate the rigid-body
+    /// parts of total coefficients.
+    pub fn from_spec(
+        spec: &PolynomialSpec,
+        mass_kg: f64,
+        lpp_m: f64,
+        m_prime: f64,
+        xg_prime: f64,
+    ) -> Self {
         let sign = spec.published_rudder_sign as f64;
+        let totals = spec.coriolis == CoriolisForm::InCoefficients;
+        let perturbation = spec.velocity == VelocityForm::Perturbation;
+        // The rigid-body Coriolis terms as they appear in total coefficients (module header).
+        let rigid_of = |force: char, e: Exponents| -> f64 {
+            if !totals {
+                return 0.0;
+            }
+            match (force, e) {
+                ('X', (0, 1, 1, 0)) => m_prime,
+                ('X', (0, 0, 2, 0)) => m_prime * xg_prime,
+                ('Y', (1, 0, 1, 0)) => -m_prime,
+                ('Y', (0, 0, 1, 0)) if perturbation => -m_prime,
+                ('N', (1, 0, 1, 0)) => -m_prime * xg_prime,
+                ('N', (0, 0, 1, 0)) if perturbation => -m_prime * xg_prime,
+                _ => 0.0,
+            }
+        };
         let b3 = {
             let yv = find(&spec.y, (0, 1, 0, 0)).unwrap_or(0.0);
             let nv = find(&spec.n, (0, 1, 0, 0)).unwrap_or(0.0);
@@ -94,6 +127,7 @@ impl PolynomialHull {
                 .iter()
                 .map(|(k, v)| {
                     let e = parse_monomial(k).expect("validated");
+                    let rigid = rigid_of(force, e);
                     let mut coef = *v;
                     if e.3 % 2 == 1 {
                         coef *= sign;
@@ -103,7 +137,7 @@ impl PolynomialHull {
                     }
                     for (kk, kv) in &spec.kappa {
                         if kk.starts_with(force) && parse_monomial(&kk[1..]) == Some(e) {
-                            coef *= kv;
+                            coef = rigid + kv * (coef - rigid);
                         }
                     }
                     let trim_b = match (spec.trim_correction, force, e) {
@@ -129,6 +163,7 @@ impl PolynomialHull {
                         coef,
                         e,
                         trim_b,
+                        rigid,
                         monomial,
                         kijima,
                     }
@@ -180,7 +215,7 @@ impl PolynomialHull {
             (&self.n, &mut out.n),
         ] {
             for (t, o) in terms.iter().zip(out.iter_mut()) {
-                *o = t.coef * (1.0 + t.trim_b * tau) * slots[t.kijima];
+                *o = t.rigid + (t.coef - t.rigid) * (1.0 + t.trim_b * tau) * slots[t.kijima];
             }
         }
         out.resistance = self.resistance_k * surge_factor;

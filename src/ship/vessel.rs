@@ -211,7 +211,17 @@ impl Vessel {
             memo.depth = depth;
             memo.teff = f64::NAN;
         }
-        let squat = barrass::squat_m(memo.squat_box.k, s.block_coefficient, speed, depth);
+        let squat = barrass::squat_at(
+            &memo.squat_box,
+            &barrass::Input {
+                speed_m_s: speed,
+                block_coefficient: s.block_coefficient,
+                beam_m: s.beam,
+                draught_m: s.draught,
+                depth_m: depth,
+            },
+            self.options.validity,
+        );
         let teff = s.draught + squat;
         // The factors move with Teff only; skip them when it has not moved (see SENSE_TOLERANCE_M).
         if memo.teff.is_nan() || (teff - memo.teff).abs() > SENSE_TOLERANCE_M {
@@ -256,7 +266,7 @@ impl Vessel {
         } else if memo.squat_box.outside_cb {
             t.note(Model::BarrassSquat, "block_coefficient", dt);
         }
-        if memo.kijima_out.depth {
+        if memo.kijima_out.depth || memo.kijima_out.nonlinear_deep {
             t.note(Model::KijimaShallowWater, "h_over_t", dt);
         } else if memo.kijima_out.block_coefficient && depth.is_finite() {
             t.note(Model::KijimaShallowWater, "block_coefficient", dt);

@@ -6,6 +6,7 @@
 //! other quadrants the model falls back to the thesis's four-quadrant fit (eqs 2.9-2.10), scaled
 //! by KT_mmg(0)/KT_fit(0) so that the two agree at bollard pull, and counts the evaluation as a
 //! validity exceedance (`mmg_propeller_first_quadrant`). It is a generic fit, not KVLCC2 data.
+//! There, as for the thesis's propeller, (1 - tP) applies to positive thrust only.
 
 use crate::ship::four_quadrant::{Fit, effective_thrust};
 
@@ -64,9 +65,10 @@ impl Propeller {
         if n > 0.0 && u >= 0.0 {
             let j = ua / (n * d);
             let kt = self.kt[0] + j * (self.kt[1] + j * self.kt[2]);
+            // The paper applies (1 - tP) to the open-water thrust whatever its sign.
             let thrust = rho * n * n * d.powi(4) * kt;
             Working {
-                x: effective_thrust(thrust, self.thrust_deduction),
+                x: (1.0 - self.thrust_deduction) * thrust,
                 kt,
                 ua,
                 outside: false,

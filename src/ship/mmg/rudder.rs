@@ -6,7 +6,8 @@
 //! with eta = Dp/HR. Written so that it stays finite at J = 0 (bollard):
 //!   u(1-wP) sqrt(1 + 8 KT/(pi J^2)) = sqrt(uA^2 + 8 KT (n Dp)^2 / pi).
 //! Outside the first propeller quadrant (KT = 0 there, see propeller.rs) the slipstream term
-//! drops out and the rudder sees uR = eps uA.
+//! drops out and the rudder sees uR = eps uA; the square root is floored at 0 for a strongly
+//! negative KT.
 //! sin and cos of the rudder angle come in precomputed: the angle is held through a step.
 
 use super::propeller::Working;
@@ -52,7 +53,9 @@ impl Rudder {
             (0.0, 0.0)
         };
         let ua = p.ua;
-        let slip = if p.kt > 0.0 && n > 0.0 && ua >= 0.0 {
+        // KT may be negative beyond the zero-thrust J (the slipstream then slows the inflow, as
+        // in the paper); outside the first quadrant KT = 0 and this reduces to uA.
+        let slip = if ua >= 0.0 {
             let nd = n * dp;
             ua * (1.0 - self.kappa)
                 + self.kappa

@@ -51,6 +51,14 @@ pub enum FactorSet {
     Linear,
 }
 
+/// Deepest water of the polynomial (nonlinear) factors' box, H/T. Their cubic regressions
+/// return to 1 only at h = 0 exactly: for the thesis ship fYvvr is 25.9 at H/T = 2, 2.5 at 3 and
+/// -2.7 at 10. Under `Clamp`, beyond H/T = 3 they taper linearly in h from their value at 3 to
+/// 1 in deep water (holding them at the H/T = 3 value would contradict the deep-water limit);
+/// under `Extrapolate` the cubics are evaluated where they are. Either way the use is counted.
+/// The table of formulas.md section 14.5 spans H/T 1.2-3.0.
+pub const NONLINEAR_H_OVER_T_MAX: f64 = 3.0;
+
 /// Hard limit on T/H, whatever the policy: the power-type factors are singular at 1.
 pub const H_MAX: f64 = 0.95;
 /// First coefficient of fYrrr, as the thesis prints it.
@@ -138,8 +146,11 @@ impl Factors {
 /// What the evaluation found about the box.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Outside {
+    /// Shallower than the box (H/Teff < 1.2).
     pub depth: bool,
     pub block_coefficient: bool,
+    /// Deeper than the polynomial factors' box (H/Teff > 3), with the full set.
+    pub nonlinear_deep: bool,
 }
 
 /// Power type, formulas.md section 8: f(n) = 1/(1-h)^n - h, written with ln(1-h) computed once.
@@ -170,7 +181,47 @@ pub fn factors(input: &Input, policy: ValidityPolicy, set: FactorSet) -> (Factor
         input.lpp_m,
         input.block_coefficient,
     );
-    // Shape groups, eq 2.16.
+    let at = evaluate(h, t, b, l, cb);
+    let f = match set {
+        FactorSet::Linear => Factors {
+            yv: at.yv,
+            yr: at.yr,
+            nv: at.nv,
+            nr: at.nr,
+            ..Factors::DEEP
+        },
+        FactorSet::Full => {
+            outside.nonlinear_deep = h_over_t > NONLINEAR_H_OVER_T_MAX;
+            if outside.nonlinear_deep && policy == ValidityPolicy::Clamp {
+                // Taper the nonlinear factors from their value at the box edge to 1 at h = 0.
+                let h3 = 1.0 / NONLINEAR_H_OVER_T_MAX;
+                let edge = evaluate(h3, t, b, l, cb);
+                let w = h / h3;
+                let taper = |x: f64| 1.0 + (x - 1.0) * w;
+                Factors {
+                    yv: at.yv,
+                    yr: at.yr,
+                    nv: at.nv,
+                    nr: at.nr,
+                    yvvv: at.yvvv,
+                    yvrr: at.yvrr,
+                    yvvr: taper(edge.yvvr),
+                    yrrr: taper(edge.yrrr),
+                    nvvv: taper(edge.nvvv),
+                    nvvr: taper(edge.nvvr),
+                    nvrr: taper(edge.nvrr),
+                    nrrr: taper(edge.nrrr),
+                }
+            } else {
+                at
+            }
+        }
+    };
+    (f, outside)
+}
+
+/// Every factor of formulas.md section 8 at h = T/H, with the shape groups of eq 2.16.
+fn evaluate(h: f64, t: f64, b: f64, l: f64, cb: f64) -> Factors {
     let bdt = cb * b / t;
     let dbt = cb * t / b;
     let cbt = (1.0 - cb) * t / b;
@@ -178,7 +229,7 @@ pub fn factors(input: &Input, policy: ValidityPolicy, set: FactorSet) -> (Factor
     let ar = 2.0 * t / l;
     let cb15 = cb1.powi(5);
     let ln1mh = (1.0 - h).ln();
-    let f = Factors {
+    Factors {
         yv: power(ln1mh, h, 0.40 * bdt),
         yr: poly(
             h,
@@ -221,18 +272,7 @@ pub fn factors(input: &Input, policy: ValidityPolicy, set: FactorSet) -> (Factor
             1.222e4 * cbt * cbt - 2720.0 * cbt + 146.0,
             -1.216e4 * cbt * cbt + 2650.0 * cbt - 137.0,
         ),
-    };
-    let f = match set {
-        FactorSet::Full => f,
-        FactorSet::Linear => Factors {
-            yv: f.yv,
-            yr: f.yr,
-            nv: f.nv,
-            nr: f.nr,
-            ..Factors::DEEP
-        },
-    };
-    (f, outside)
+    }
 }
 
 #[cfg(test)]
@@ -376,6 +416,41 @@ mod tests {
         assert_eq!(clamped, thesis(1.2));
         let (extra, _) = factors(&i, ValidityPolicy::Extrapolate, FactorSet::Full);
         assert!(extra.yv > clamped.yv);
+    }
+
+    /// Beyond H/T = 3 the nonlinear factors taper to 1 (clamp) instead of swinging negative.
+    #[test]
+    fn nonlinear_factors_taper_to_one_in_deeper_water() {
+        let at = |ht: f64, p: ValidityPolicy| {
+            let i = Input {
+                draught_m: 8.7,
+                depth_m: 8.7 * ht,
+                beam_m: 26.0,
+                lpp_m: 120.0,
+                block_coefficient: 0.7,
+            };
+            factors(&i, p, FactorSet::Full)
+        };
+        let (f3, o3) = at(3.0, ValidityPolicy::Clamp);
+        assert!(!o3.nonlinear_deep);
+        let (raw10, o10) = at(10.0, ValidityPolicy::Extrapolate);
+        assert!(o10.nonlinear_deep);
+        assert!(
+            raw10.yvvr < 0.0,
+            "the cubic swings negative: {}",
+            raw10.yvvr
+        );
+        let mut last = f3.yvvr;
+        for ht in [4.0, 6.0, 10.0, 30.0, 1e4] {
+            let (f, o) = at(ht, ValidityPolicy::Clamp);
+            assert!(o.nonlinear_deep);
+            assert!(f.yvvr < last && f.yvvr > 1.0, "H/T {ht}: {}", f.yvvr);
+            // the taper at h: 1 + (f(1/3) - 1) h / (1/3)
+            let want = 1.0 + (f3.yvvr - 1.0) * 3.0 / ht;
+            assert!((f.yvvr - want).abs() < 1e-9);
+            last = f.yvvr;
+        }
+        assert!((at(1e9, ValidityPolicy::Clamp).0.nvvv - 1.0).abs() < 1e-6);
     }
 
     #[test]
