@@ -92,3 +92,45 @@ fn mariner_turning_matches_fossen_model() {
         );
     }
 }
+
+/// Fossen's Yr = -499e-5 is a total: a hydrodynamic +299e-5 and the rigid-body -m' = -798e-5
+/// (formulas.md section 1, erratum 1). In shallow water the Kijima factor must scale only the
+/// hydrodynamic part; the centripetal term m u r does not change with depth.
+#[test]
+fn depth_scales_only_the_hydrodynamic_part_of_totals() {
+    use narrows::ship::{ModelOptions, Vessel};
+    let ship = library::load("mariner").unwrap();
+    let HullModel::Polynomial { hull, .. } = &ship.model else {
+        panic!()
+    };
+    let m_prime = 798e-5;
+    let mut v = Vessel::new(
+        "m",
+        ship.clone(),
+        1.5 * ship.draught,
+        ModelOptions::default(),
+    );
+    v.state[3] = ship.design_speed;
+    v.sense(0.1);
+    let f = v.sensed.factors;
+    for (force, key, fac, rigid) in [
+        ('Y', "r", f.yr, -m_prime),
+        ('Y', "ru", f.yr, -m_prime),
+        ('N', "r", f.nr, -m_prime * -0.023),
+        ('Y', "v", f.yv, 0.0),
+    ] {
+        let (terms, coefs) = if force == 'Y' {
+            (&hull.y, &v.coefficients.y)
+        } else {
+            (&hull.n, &v.coefficients.n)
+        };
+        let i = terms.iter().position(|t| t.key == key).unwrap();
+        let want = rigid + (terms[i].coef - rigid) * fac;
+        assert!(
+            (coefs[i] - want).abs() < 1e-12,
+            "{force}{key}: {} vs {want}",
+            coefs[i]
+        );
+        assert!((terms[i].rigid - rigid).abs() < 1e-15);
+    }
+}
