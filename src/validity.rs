@@ -56,14 +56,17 @@ pub enum Model {
     BarrassSquat,
     /// MMG propeller outside its first-quadrant open-water curve.
     MmgPropellerQuadrant,
+    /// A perturbation-form polynomial hull (Fossen's Mariner) far from its reference speed.
+    PerturbationSpeed,
 }
 
 impl Model {
-    pub const ALL: [Model; 4] = [
+    pub const ALL: [Model; 5] = [
         Model::KijimaShallowWater,
         Model::ShallowSurgeResistance,
         Model::BarrassSquat,
         Model::MmgPropellerQuadrant,
+        Model::PerturbationSpeed,
     ];
     pub fn name(self) -> &'static str {
         match self {
@@ -71,6 +74,7 @@ impl Model {
             Model::ShallowSurgeResistance => "rotteveel_surge_resistance",
             Model::BarrassSquat => "barrass_squat",
             Model::MmgPropellerQuadrant => "mmg_propeller_first_quadrant",
+            Model::PerturbationSpeed => "polynomial_perturbation_speed",
         }
     }
     fn slot(self) -> usize {

@@ -134,3 +134,26 @@ fn depth_scales_only_the_hydrodynamic_part_of_totals() {
         assert!((terms[i].rigid - rigid).abs() < 1e-15);
     }
 }
+
+/// Fossen's perturbation model loses its sway damping as the ship slows (Yv v'(1 + u') with
+/// u' -> -U0/V). Under the default clamp policy u' is held in its box, so a crash stop in
+/// shallow water completes, and the use outside the box is reported.
+#[test]
+fn mariner_stops_in_shallow_water_with_the_excursion_reported() {
+    use narrows::manoeuvre::{Setup, stopping};
+    let ship = library::load("mariner").unwrap();
+    let mut setup = Setup::design(ship.clone());
+    setup.depth_m = 1.3 * ship.draught;
+    let s = stopping::run(&setup, None, "test").unwrap();
+    assert!(
+        s.track_reach_l > 2.0 && s.track_reach_l < 15.0,
+        "{}",
+        s.track_reach_l
+    );
+    let row = s
+        .validity_exceedances
+        .iter()
+        .find(|e| e.model == "polynomial_perturbation_speed")
+        .expect("reported");
+    assert!(row.time_s > 0.0 && row.time_s < s.time_to_stop_s);
+}

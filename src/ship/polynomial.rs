@@ -22,6 +22,13 @@
 //! - The surge resistance is explicit: X_R = -k u|u|, with k from C_TL (X'uu = -C_TL m') or
 //!   calibrated to self-propulsion at the design point, times the shallow-water surge factor.
 //!
+//! Perturbation form: the coefficients were measured about U0, and its speed terms are a
+//! linearisation there (Fossen's Yv v' + Yvu v' u' = Yv v'(1 + u'), whose damping vanishes at
+//! u' = -1 and reverses below). Validity box (our choice; the PMM speed range is not published
+//! in formulas.md): u' = (u - U0)/V in [-0.5, 0.5], speeds straight ahead from 2/3 U0 to 2 U0.
+//! Under `Clamp` u' is held in the box, so a slowing ship keeps half its damping instead of
+//! losing it; under `Extrapolate` it is not. The use outside is counted per step.
+//!
 //! Zero speed: with V = 0 every prime is undefined and the hull force is taken as zero (it tends
 //! to zero for every term of order <= 2 and is bounded by the ones of order 3 in v).
 
@@ -30,6 +37,10 @@ use super::spec::{
     CoriolisForm, Exponents, PolynomialSpec, PrimeSystem, ResistanceSpec, TrimCorrection,
     VelocityForm, parse_monomial,
 };
+
+/// The fitted range of u' = (u - U0)/V for perturbation-form hulls (module header).
+pub const PERTURBATION_BOX: crate::validity::Range =
+    crate::validity::Range::new("u_prime", -0.5, 0.5);
 
 /// One term c u'^a v'^b r'^c dR^e of a force polynomial.
 #[derive(Debug, Clone, PartialEq)]
@@ -83,6 +94,9 @@ pub struct StepCoefficients {
     pub generation: u64,
     /// (rudder angle bits, generation) of the last fold.
     pub folded_for: Option<(u64, u64)>,
+    /// Range u' is held in (perturbation form): the box under `Clamp`, unbounded under
+    /// `Extrapolate`.
+    pub u_prime_range: (f64, f64),
 }
 
 impl PolynomialHull {
@@ -203,6 +217,7 @@ impl PolynomialHull {
             rudder_sin_cos: (0.0, 1.0),
             generation: 0,
             folded_for: None,
+            u_prime_range: (PERTURBATION_BOX.lo, PERTURBATION_BOX.hi),
         }
     }
 
@@ -256,7 +271,9 @@ impl PolynomialHull {
         let inv = vv.sqrt() * (1.0 / vv);
         let up = match self.velocity {
             VelocityForm::Absolute => u * inv,
-            VelocityForm::Perturbation => (u - self.reference_speed) * inv,
+            VelocityForm::Perturbation => {
+                ((u - self.reference_speed) * inv).clamp(c.u_prime_range.0, c.u_prime_range.1)
+            }
         };
         let (pu, pv, pr) = (powers(up), powers(v * inv), powers(r * l * inv));
         let (mut x, mut y, mut n) = (0.0, 0.0, 0.0);
@@ -292,7 +309,9 @@ impl PolynomialHull {
         let inv = 1.0 / big_v;
         let up = match self.velocity {
             VelocityForm::Absolute => u * inv,
-            VelocityForm::Perturbation => (u - self.reference_speed) * inv,
+            VelocityForm::Perturbation => {
+                ((u - self.reference_speed) * inv).clamp(c.u_prime_range.0, c.u_prime_range.1)
+            }
         };
         let pu = powers(up);
         let pv = powers(v * inv);

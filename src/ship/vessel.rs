@@ -17,9 +17,11 @@ use std::sync::Arc;
 
 use super::engine;
 use super::integrator::{Integrator, StateVec};
-use super::model::{Forces, Ship};
+use super::model::{Forces, HullModel, Ship};
+use super::polynomial::PERTURBATION_BOX;
 use super::polynomial::StepCoefficients;
 use super::shallow::{kijima, surge};
+use super::spec::VelocityForm;
 use crate::error::Divergence;
 use crate::interaction::squat::barrass;
 use crate::validity::{Model, ValidityPolicy, ValidityTally};
@@ -261,6 +263,15 @@ impl Vessel {
     fn note_exceedances(&mut self, dt: f64) {
         let (memo, depth) = (&self.memo, self.sensed.depth);
         let t = &mut self.validity;
+        if let HullModel::Polynomial { hull, .. } = &self.ship.model
+            && hull.velocity == VelocityForm::Perturbation
+        {
+            let [_, _, _, u, v, _] = self.state;
+            let speed = (u * u + v * v).sqrt();
+            if speed > 0.0 && !PERTURBATION_BOX.contains((u - hull.reference_speed) / speed) {
+                t.note(Model::PerturbationSpeed, "u_prime", dt);
+            }
+        }
         if memo.squat_box.outside_depth {
             t.note(Model::BarrassSquat, "h_over_t", dt);
         } else if memo.squat_box.outside_cb {

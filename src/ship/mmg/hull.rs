@@ -30,6 +30,7 @@ impl Hull {
             rudder_sin_cos: (0.0, 1.0),
             generation: 0,
             folded_for: None,
+            u_prime_range: (f64::NEG_INFINITY, f64::INFINITY),
         };
         self.update(&Factors::DEEP, 1.0, &mut c);
         c
