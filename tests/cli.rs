@@ -270,3 +270,24 @@ fn bad_scenario_file_exits_2() {
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("wind_kn"));
 }
+
+/// The same inputs give byte-identical outputs.
+#[test]
+fn runs_are_deterministic() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut outputs = Vec::new();
+    for k in 0..2 {
+        let out = dir.path().join(format!("run{k}"));
+        let o = narrows(
+            &["run", "--out", out.to_str().unwrap(), "--json"],
+            dir.path(),
+        );
+        assert!(o.status.success(), "{}", stderr(&o));
+        let csv = std::fs::read(out.join("shallow-h-over-t-1.2.csv")).unwrap();
+        let json = String::from_utf8(o.stdout)
+            .unwrap()
+            .replace(&format!("run{k}"), "runK");
+        outputs.push((csv, json));
+    }
+    assert_eq!(outputs[0], outputs[1]);
+}
