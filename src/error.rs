@@ -34,29 +34,80 @@ impl fmt::Display for InputError {
 impl std::error::Error for InputError {}
 impl std::error::Error for Divergence {}
 
+/// The byte position of the first line that assigns `key` (`key = ...`, or `key = ...` inside an
+/// inline table `name = { ... }`, whose name is returned too).
+fn find_key(text: &str, key: &str) -> Option<(usize, Option<String>)> {
+    let mut pos = 0;
+    for line in text.split_inclusive('\n') {
+        let trimmed = line.trim_start();
+        let starts = trimmed
+            .strip_prefix(key)
+            .is_some_and(|r| r.trim_start().starts_with('='));
+        if starts && !trimmed.starts_with('#') {
+            return Some((pos + line.len() - trimmed.len(), None));
+        }
+        if let Some(open) = line.find('{') {
+            let inner = &line[open + 1..];
+            let hit = inner.split(',').any(|part| {
+                part.trim_start()
+                    .strip_prefix(key)
+                    .is_some_and(|r| r.trim_start().starts_with('='))
+            });
+            if hit {
+                let name = line[..open].trim_end().trim_end_matches('=').trim();
+                return Some((pos, Some(name.to_string())));
+            }
+        }
+        pos += line.len();
+    }
+    None
+}
+
 impl InputError {
     /// A TOML parse or shape error, with the dotted field (`particulars.lpp_m`) and line.
     pub fn from_toml(text: &str, source: &str, e: &toml::de::Error, fix: &str) -> Self {
         let msg = e.message();
         let mut field = String::new();
+        let mut unknown = false;
         for pat in ["unknown field `", "missing field `"] {
             if let Some(i) = msg.find(pat) {
                 let rest = &msg[i + pat.len()..];
                 if let Some(j) = rest.find('`') {
                     field = rest[..j].to_string();
+                    unknown = pat.starts_with("unknown");
                 }
             }
         }
+        // An unknown key is written in the text: find where, which is more precise than the
+        // error's span (that can be the enclosing table's).
+        let written = unknown.then(|| find_key(text, &field)).flatten();
         let mut at = String::new();
         if let Some(span) = e.span() {
-            let pos = span.start.min(text.len());
-            at = format!(" (line {})", text[..pos].lines().count().max(1));
-            let table = text[..pos]
+            let pos = written
+                .as_ref()
+                .map_or(span.start, |(p, _)| *p)
+                .min(text.len());
+            let line_start = text[..pos].rfind('\n').map_or(0, |i| i + 1);
+            let line_end = text[pos..].find('\n').map_or(text.len(), |i| pos + i);
+            let line = text[line_start..line_end].trim();
+            at = format!(" (line {})", text[..line_start].lines().count() + 1);
+            // The table in force: the header on the error's own line, or the last one above.
+            let table = text[..line_end]
                 .lines()
                 .rev()
                 .map(str::trim)
                 .find(|l| l.starts_with('[') && l.ends_with(']'))
                 .map(|l| l.trim_matches(|c| c == '[' || c == ']').trim().to_string());
+            // A type error names no field: take the key written on the error's line.
+            if field.is_empty()
+                && !line.starts_with('[')
+                && let Some((key, _)) = line.split_once('=')
+            {
+                field = key.trim().trim_matches('"').to_string();
+            }
+            if let Some((_, Some(inline))) = written {
+                field = format!("{inline}.{field}");
+            }
             if let (Some(t), false) = (table, field.is_empty()) {
                 field = format!("{t}.{field}");
             }

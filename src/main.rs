@@ -8,7 +8,7 @@ use anyhow::Context;
 use clap::{Parser, Subcommand};
 
 use narrows::manoeuvre::report::Report;
-use narrows::manoeuvre::{self, Kind, Orders, Setup};
+use narrows::manoeuvre::{self, Kind, Orders, Setup, Sources};
 use narrows::record::csv::{write_atomic, write_track};
 use narrows::scenario::Scenario;
 use narrows::ship::shallow::kijima::FactorSet;
@@ -63,7 +63,7 @@ struct ManoeuvreArgs {
     #[arg(long, allow_negative_numbers = true)]
     rudder_deg: Option<f64>,
     /// Zig-zag heading check, deg (default: the rudder angle).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     heading_check_deg: Option<f64>,
     /// Approach speed, knots (default: the ship's design speed).
     #[arg(long, allow_negative_numbers = true)]
@@ -198,27 +198,12 @@ fn manoeuvre_cmd(a: ManoeuvreArgs) -> anyhow::Result<()> {
         },
         ship,
     };
-    setup.validate(depth_flag, "--speed-kn", "--dt")?;
-    if let Some(r) = a.rudder_deg
-        && !(r.is_finite() && r.abs() <= setup.ship.rudder.max.to_degrees() + 1e-9)
-    {
-        return Err(InputError::new(
-            "--rudder-deg",
-            "rudder_deg",
-            format!(
-                "{r} deg is beyond the ship's rudder limit of {:.1} deg",
-                setup.ship.rudder.max.to_degrees()
-            ),
-            "give an angle within the limit (positive to starboard)",
-        )
-        .into());
-    }
     let orders = Orders {
         rudder_deg: a.rudder_deg,
         heading_check_deg: a.heading_check_deg,
         astern_rpm: a.astern_rpm,
     };
-    let report = manoeuvre::run(a.kind, &setup, &orders, "--speed-kn")?;
+    let report = manoeuvre::run(a.kind, &setup, &orders, &Sources::command_line(depth_flag))?;
     if let Some(p) = &a.track {
         write_track(p, report.track())
             .with_context(|| format!("writing the track {}", p.display()))?;

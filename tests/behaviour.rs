@@ -3,7 +3,7 @@
 
 use std::sync::Arc;
 
-use narrows::manoeuvre::{Setup, turning};
+use narrows::manoeuvre::{Setup, Sources, turning};
 use narrows::ship::shallow::kijima::Factors;
 use narrows::ship::spec::HullSpec;
 use narrows::ship::{Integrator, ModelOptions, Ship, ShipFile, Vessel, calibration, library};
@@ -99,8 +99,8 @@ fn symmetric_hull_turns_mirror() {
         }
     });
     let setup = Setup::design(ship);
-    let stbd = turning::run(&setup, 35.0, "test").unwrap();
-    let port = turning::run(&setup, -35.0, "test").unwrap();
+    let stbd = turning::run(&setup, 35.0, &Sources::named("test")).unwrap();
+    let port = turning::run(&setup, -35.0, &Sources::named("test")).unwrap();
     assert!(
         (stbd.tactical_diameter_m - port.tactical_diameter_m).abs()
             < 1e-9 * stbd.tactical_diameter_m
@@ -127,7 +127,9 @@ fn tactical_diameter_converges_with_dt() {
         let td = |dt: f64| {
             let mut s = Setup::design(ship.clone());
             s.dt_s = dt;
-            turning::run(&s, 35.0, "test").unwrap().tactical_diameter_m
+            turning::run(&s, 35.0, &Sources::named("test"))
+                .unwrap()
+                .tactical_diameter_m
         };
         let (a, b, c) = (td(0.2), td(0.1), td(0.05));
         assert!((a - c).abs() / c < 0.01, "{name}: {a} vs {c}");
@@ -141,9 +143,13 @@ fn euler_agrees_with_rk4_at_small_dt() {
     let ship = library::load("kvlcc2").unwrap();
     let mut s = Setup::design(ship);
     s.dt_s = 0.05;
-    let rk4 = turning::run(&s, 35.0, "test").unwrap().tactical_diameter_m;
+    let rk4 = turning::run(&s, 35.0, &Sources::named("test"))
+        .unwrap()
+        .tactical_diameter_m;
     s.integrator = Integrator::Euler;
-    let euler = turning::run(&s, 35.0, "test").unwrap().tactical_diameter_m;
+    let euler = turning::run(&s, 35.0, &Sources::named("test"))
+        .unwrap()
+        .tactical_diameter_m;
     assert!((rk4 - euler).abs() / rk4 < 0.01, "{rk4} vs {euler}");
 }
 
@@ -153,11 +159,11 @@ fn td_ratio(name: &str, rudder: f64, h_over_t: f64, speed_kn: Option<f64>) -> f6
     if let Some(v) = speed_kn {
         s.speed_m_s = narrows::units::kn_to_ms(v);
     }
-    let deep = turning::run(&s, rudder, "test")
+    let deep = turning::run(&s, rudder, &Sources::named("test"))
         .unwrap()
         .tactical_diameter_m;
     s.depth_m = h_over_t * ship.draught;
-    let shallow = turning::run(&s, rudder, "test")
+    let shallow = turning::run(&s, rudder, &Sources::named("test"))
         .unwrap()
         .tactical_diameter_m;
     shallow / deep
@@ -214,7 +220,7 @@ fn thesis_ship_turns_wider_in_shallow_water() {
         s.dt_s = 0.05;
         s.options.validity = validity;
         s.depth_m = h_over_t * ship.draught;
-        turning::run(&s, rudder, "test")
+        turning::run(&s, rudder, &Sources::named("test"))
             .unwrap()
             .tactical_diameter_m
     };
@@ -239,11 +245,11 @@ fn shallow_water_reduces_drift_in_turns() {
         if name == "kvlcc2" {
             s.speed_m_s = narrows::units::kn_to_ms(7.0);
         }
-        let deep = turning::run(&s, 35.0, "test")
+        let deep = turning::run(&s, 35.0, &Sources::named("test"))
             .unwrap()
             .steady_drift_angle_deg;
         s.depth_m = 1.2 * ship.draught;
-        let shallow = turning::run(&s, 35.0, "test")
+        let shallow = turning::run(&s, 35.0, &Sources::named("test"))
             .unwrap()
             .steady_drift_angle_deg;
         assert!(

@@ -71,11 +71,11 @@ fn mariner_nomoto_k_and_t() {
 /// the net Xu, Xuu, Xuuu curve), so the geometry agrees to a few per cent.
 #[test]
 fn mariner_turning_matches_fossen_model() {
-    use narrows::manoeuvre::{Setup, turning};
+    use narrows::manoeuvre::{Setup, Sources, turning};
     let ship = library::load("mariner").unwrap();
     let setup = Setup::design(ship);
     for (rudder, advance, td) in [(35.0, 570.2, 1029.2), (-35.0, 596.7, 1070.3)] {
-        let t = turning::run(&setup, rudder, "test").unwrap();
+        let t = turning::run(&setup, rudder, &Sources::named("test")).unwrap();
         println!(
             "rudder {rudder}: advance {:.1} m (Fossen {advance}), TD {:.1} m (Fossen {td})",
             t.advance_m, t.tactical_diameter_m
@@ -140,11 +140,11 @@ fn depth_scales_only_the_hydrodynamic_part_of_totals() {
 /// shallow water completes, and the use outside the box is reported.
 #[test]
 fn mariner_stops_in_shallow_water_with_the_excursion_reported() {
-    use narrows::manoeuvre::{Setup, stopping};
+    use narrows::manoeuvre::{Setup, Sources, stopping};
     let ship = library::load("mariner").unwrap();
     let mut setup = Setup::design(ship.clone());
     setup.depth_m = 1.3 * ship.draught;
-    let s = stopping::run(&setup, None, "test").unwrap();
+    let s = stopping::run(&setup, None, &Sources::named("test")).unwrap();
     assert!(
         s.track_reach_l > 2.0 && s.track_reach_l < 15.0,
         "{}",

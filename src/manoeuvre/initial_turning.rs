@@ -5,8 +5,8 @@
 use serde::Serialize;
 
 use super::imo::{self, Verdict};
-use super::{Conditions, ExceedanceRow, Run, Sample, Setup, crossing, exceedances};
-use crate::error::{Error, InputError};
+use super::{Conditions, ExceedanceRow, Run, Sample, Setup, Sources, crossing, exceedances};
+use crate::error::Error;
 use crate::units::{deg, rad};
 
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -25,10 +25,10 @@ pub struct InitialTurning {
     pub track: Vec<Sample>,
 }
 
-pub fn run(setup: &Setup, rudder_deg: f64, speed_src: &str) -> Result<InitialTurning, Error> {
+pub fn run(setup: &Setup, rudder_deg: f64, src: &Sources) -> Result<InitialTurning, Error> {
     let change = 10.0;
     let side = if rudder_deg >= 0.0 { 1.0 } else { -1.0 };
-    let mut run = Run::start(setup, speed_src)?;
+    let mut run = Run::start(setup, src)?;
     run.vessel.rudder_order = rad(rudder_deg);
     let limit = run.limit_s(40.0);
     let result = loop {
@@ -51,9 +51,7 @@ pub fn run(setup: &Setup, rudder_deg: f64, speed_src: &str) -> Result<InitialTur
     };
     run.finish();
     let Some((dist, adv, t)) = result else {
-        return Err(Error::Input(InputError::new(
-            speed_src,
-            "rudder",
+        return Err(Error::Input(src.rudder.error(
             format!(
                 "with {rudder_deg} deg rudder the heading did not change 10 deg within {limit:.0} s"
             ),

@@ -48,33 +48,24 @@ impl Setup {
         }
     }
 
-    /// Check the conditions; `what` names where each came from (file or flag) in errors.
-    pub fn validate(
-        &self,
-        depth_src: &str,
-        speed_src: &str,
-        dt_src: &str,
-    ) -> Result<(), InputError> {
-        if !(self.dt_s.is_finite() && self.dt_s > 0.0 && self.dt_s <= 5.0) {
-            return Err(InputError::new(
-                dt_src,
-                "dt",
+    /// Check the conditions; `src` names where each came from (flag or file field) in errors.
+    pub fn validate(&self, src: &Sources) -> Result<(), InputError> {
+        if !(self.dt_s.is_finite() && (1e-3..=5.0).contains(&self.dt_s)) {
+            return Err(src.dt.error(
                 format!("{} s is not a usable time step", self.dt_s),
-                "give a time step between 0 and 5 s (0.1 s is the default)",
+                "give a time step from 0.001 to 5 s (0.1 s is the default)",
             ));
         }
-        if !(self.speed_m_s.is_finite() && self.speed_m_s > 0.0) {
-            return Err(InputError::new(
-                speed_src,
-                "speed",
+        if !(self.speed_m_s.is_finite() && ms_to_kn(self.speed_m_s) >= MIN_SPEED_KN) {
+            return Err(src.speed.error(
                 format!(
                     "{} kn is not a usable approach speed",
                     ms_to_kn(self.speed_m_s)
                 ),
-                "give a positive speed in knots",
+                format!("give a speed of at least {MIN_SPEED_KN} kn"),
             ));
         }
-        check_depth(self.depth_m, self.ship.draught, depth_src)
+        check_depth(self.depth_m, self.ship.draught, &src.depth)
     }
 
     /// Time scale L/V, s.
@@ -103,48 +94,175 @@ pub struct Orders {
     pub astern_rpm: Option<f64>,
 }
 
-/// Run one manoeuvre. `speed_src` names where the approach speed came from, for errors.
+impl Orders {
+    /// Check the orders against the manoeuvre and the ship, before anything runs.
+    pub fn validate(&self, kind: Kind, ship: &Ship, src: &Sources) -> Result<(), InputError> {
+        let max = ship.rudder.max.to_degrees();
+        if let Some(r) = self.rudder_deg {
+            if kind == Kind::Stopping {
+                return Err(src.rudder.error(
+                    "the stopping manoeuvre keeps the rudder amidships",
+                    "leave the rudder angle out",
+                ));
+            }
+            if !(r.is_finite() && r.abs() >= 1.0 && r.abs() <= max + 1e-9) {
+                return Err(src.rudder.error(
+                    format!("{r} deg is not a usable rudder angle for {}", ship.name),
+                    format!("give 1 to {max:.1} deg (positive to starboard, negative to port)"),
+                ));
+            }
+        }
+        if let Some(c) = self.heading_check_deg {
+            if kind != Kind::Zigzag {
+                return Err(src.heading_check.error(
+                    "a heading check belongs to the zig-zag only",
+                    "leave it out, or run the zig-zag",
+                ));
+            }
+            if !(c.is_finite() && (1.0..=90.0).contains(&c)) {
+                return Err(src.heading_check.error(
+                    format!("{c} deg is not a usable heading check"),
+                    "give 1 to 90 deg (10 and 20 are the IMO zig-zags)",
+                ));
+            }
+        }
+        if let Some(n) = self.astern_rpm {
+            if kind != Kind::Stopping {
+                return Err(src.astern_rpm.error(
+                    "an astern order belongs to the stopping manoeuvre only",
+                    "leave it out, or run the stopping manoeuvre",
+                ));
+            }
+            let max_rpm = ship.max_rps * 60.0;
+            if !(n.is_finite() && n < 0.0 && -n <= max_rpm + 1e-9) {
+                return Err(src.astern_rpm.error(
+                    format!("{n} rpm is not an astern order for {}", ship.name),
+                    format!("give a negative rpm down to -{max_rpm:.1} (the ship's max_rpm)"),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Run one manoeuvre, after checking its orders.
 pub fn run(
     kind: Kind,
     setup: &Setup,
     orders: &Orders,
-    speed_src: &str,
+    src: &Sources,
 ) -> Result<report::Report, crate::Error> {
     use report::Report;
+    setup.validate(src)?;
+    orders.validate(kind, &setup.ship, src)?;
     Ok(match kind {
-        Kind::Turning => Report::Turning(turning::run(
-            setup,
-            orders.rudder_deg.unwrap_or(35.0),
-            speed_src,
-        )?),
+        Kind::Turning => {
+            Report::Turning(turning::run(setup, orders.rudder_deg.unwrap_or(35.0), src)?)
+        }
         Kind::Zigzag => {
             let a = orders.rudder_deg.unwrap_or(10.0);
             let check = orders.heading_check_deg.unwrap_or(a.abs());
-            Report::Zigzag(zigzag::run(setup, a, check, speed_src)?)
+            Report::Zigzag(zigzag::run(setup, a, check, src)?)
         }
         Kind::InitialTurning => Report::InitialTurning(initial_turning::run(
             setup,
             orders.rudder_deg.unwrap_or(10.0),
-            speed_src,
+            src,
         )?),
-        Kind::Stopping => Report::Stopping(stopping::run(setup, orders.astern_rpm, speed_src)?),
+        Kind::Stopping => Report::Stopping(stopping::run(setup, orders.astern_rpm, src)?),
     })
 }
 
+/// The slowest approach a manoeuvre accepts, kn: below it the time limits (in L/V) grow
+/// without bound and the quasi-steady hull models mean little.
+pub const MIN_SPEED_KN: f64 = 0.5;
+
+/// Where an input came from: a flag (`--rudder-deg`) or a field of a file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Origin {
+    pub source: String,
+    pub field: String,
+}
+
+impl Origin {
+    pub fn flag(flag: &str) -> Self {
+        Self {
+            source: flag.to_string(),
+            field: String::new(),
+        }
+    }
+    pub fn field(file: &str, field: impl Into<String>) -> Self {
+        Self {
+            source: file.to_string(),
+            field: field.into(),
+        }
+    }
+    pub fn error(&self, problem: impl Into<String>, fix: impl Into<String>) -> InputError {
+        InputError::new(&self.source, &self.field, problem, fix)
+    }
+}
+
+/// The origins of every input of a manoeuvre.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sources {
+    pub speed: Origin,
+    pub depth: Origin,
+    pub dt: Origin,
+    pub rudder: Origin,
+    pub heading_check: Origin,
+    pub astern_rpm: Origin,
+}
+
+impl Sources {
+    /// The command line's flags; `depth_flag` is `--depth-m` or `--h-over-t`.
+    pub fn command_line(depth_flag: &str) -> Self {
+        Self {
+            speed: Origin::flag("--speed-kn"),
+            depth: Origin::flag(depth_flag),
+            dt: Origin::flag("--dt"),
+            rudder: Origin::flag("--rudder-deg"),
+            heading_check: Origin::flag("--heading-check-deg"),
+            astern_rpm: Origin::flag("--astern-rpm"),
+        }
+    }
+
+    /// The fields of manoeuvre `i` of scenario `file`; `depth_field` is `depth_m` or `h_over_t`.
+    pub fn scenario(file: &str, i: usize, depth_field: &str) -> Self {
+        let f = |k: &str| Origin::field(file, format!("manoeuvre[{i}].{k}"));
+        Self {
+            speed: f("speed_kn"),
+            depth: f(depth_field),
+            dt: Origin::field(file, "scenario.dt_s"),
+            rudder: f("rudder_deg"),
+            heading_check: f("heading_check_deg"),
+            astern_rpm: f("astern_rpm"),
+        }
+    }
+
+    /// For library callers and tests: every origin named `what`.
+    pub fn named(what: &str) -> Self {
+        let o = Origin::flag(what);
+        Self {
+            speed: o.clone(),
+            depth: o.clone(),
+            dt: o.clone(),
+            rudder: o.clone(),
+            heading_check: o.clone(),
+            astern_rpm: o,
+        }
+    }
+}
+
 /// Depth must be positive, finite or deep, and greater than the draught.
-pub fn check_depth(depth_m: f64, draught_m: f64, source: &str) -> Result<(), InputError> {
+pub fn check_depth(depth_m: f64, draught_m: f64, origin: &Origin) -> Result<(), InputError> {
     if depth_m.is_nan() || depth_m <= 0.0 {
-        return Err(InputError::new(
-            source,
-            "depth",
+        return Err(origin.error(
             format!("{depth_m} m is not a water depth"),
             "give a positive depth in metres, or leave it out for deep water",
         ));
     }
     if depth_m <= draught_m {
-        return Err(InputError::new(
-            source,
-            "depth",
+        return Err(origin.error(
             format!(
                 "{depth_m} m is at or below the ship's draught of {draught_m} m: the ship is aground"
             ),
@@ -206,7 +324,7 @@ pub struct Run {
 
 impl Run {
     /// Start steady on a straight course, heading north at the origin.
-    pub fn start(setup: &Setup, speed_src: &str) -> Result<Self, InputError> {
+    pub fn start(setup: &Setup, src: &Sources) -> Result<Self, InputError> {
         let mut vessel = Vessel::new(
             setup.ship.name.clone(),
             setup.ship.clone(),
@@ -214,9 +332,7 @@ impl Run {
             setup.options,
         );
         let n = vessel.self_propulsion_rps(setup.speed_m_s).ok_or_else(|| {
-            InputError::new(
-                speed_src,
-                "speed",
+            src.speed.error(
                 format!(
                     "{} cannot hold {:.2} kn in this water within its max rpm",
                     setup.ship.name,

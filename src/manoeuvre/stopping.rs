@@ -10,8 +10,8 @@
 use serde::Serialize;
 
 use super::imo::{self, Verdict};
-use super::{Conditions, ExceedanceRow, Run, Sample, Setup, crossing, exceedances};
-use crate::error::{Error, InputError};
+use super::{Conditions, ExceedanceRow, Run, Sample, Setup, Sources, crossing, exceedances};
+use crate::error::Error;
 use crate::units::{rpm_to_rps, rps_to_rpm};
 
 #[derive(Debug, Clone, Serialize, PartialEq)]
@@ -32,8 +32,8 @@ pub struct Stopping {
 }
 
 /// `astern_rpm`: the (negative) rpm order; None for minus the design rpm.
-pub fn run(setup: &Setup, astern_rpm: Option<f64>, speed_src: &str) -> Result<Stopping, Error> {
-    let mut run = Run::start(setup, speed_src)?;
+pub fn run(setup: &Setup, astern_rpm: Option<f64>, src: &Sources) -> Result<Stopping, Error> {
+    let mut run = Run::start(setup, src)?;
     let order = astern_rpm.map_or(-setup.ship.design_rps, rpm_to_rps);
     run.vessel.rps_order = order;
     run.vessel.rudder_order = 0.0;
@@ -58,16 +58,18 @@ pub fn run(setup: &Setup, astern_rpm: Option<f64>, speed_src: &str) -> Result<St
     };
     run.finish();
     let Some((reach, head, lateral, t)) = result else {
-        return Err(Error::Input(InputError::new(
-            speed_src,
-            "astern_rpm",
+        return Err(Error::Input(src.astern_rpm.error(
             format!("the ship did not stop within {limit:.0} s"),
             "order more astern rpm",
         )));
     };
     let l = setup.ship.lpp;
-    // The stopping criterion has no rudder angle: only the depth can take it out of scope.
-    let why = imo::conditions_note(!setup.depth_m.is_finite(), 0.0, 0.0);
+    // Outside the standard: shallow water, or an astern order other than full astern.
+    let mut why = imo::conditions_note(!setup.depth_m.is_finite(), 0.0, 0.0);
+    if astern_rpm.is_some_and(|n| (rpm_to_rps(n) + setup.ship.design_rps).abs() > 1e-9) {
+        let w = "the standard orders full astern".to_string();
+        why = Some(why.map_or(w.clone(), |x| format!("{x}; {w}")));
+    }
     Ok(Stopping {
         manoeuvre: "stopping",
         conditions: Conditions::of(&run),

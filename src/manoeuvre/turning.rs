@@ -10,7 +10,7 @@
 use serde::Serialize;
 
 use super::imo::{self, Verdict};
-use super::{Conditions, ExceedanceRow, Run, Sample, Setup, crossing, exceedances};
+use super::{Conditions, ExceedanceRow, Run, Sample, Setup, Sources, crossing, exceedances};
 use crate::error::Error;
 use crate::units::{deg, ms_to_kn, rad};
 
@@ -41,8 +41,8 @@ pub struct Turning {
 }
 
 /// Turn with `rudder_deg` (positive: starboard). Heading is followed to 540 deg.
-pub fn run(setup: &Setup, rudder_deg: f64, speed_src: &str) -> Result<Turning, Error> {
-    let mut run = Run::start(setup, speed_src)?;
+pub fn run(setup: &Setup, rudder_deg: f64, src: &Sources) -> Result<Turning, Error> {
+    let mut run = Run::start(setup, src)?;
     let side = if rudder_deg >= 0.0 { 1.0 } else { -1.0 };
     run.vessel.rudder_order = rad(rudder_deg);
     let limit = run.limit_s(120.0);
@@ -81,9 +81,7 @@ pub fn run(setup: &Setup, rudder_deg: f64, speed_src: &str) -> Result<Turning, E
     run.finish();
     let l = setup.ship.lpp;
     let (Some([adv, tr, t90]), Some([td, t180])) = (at90, at180) else {
-        return Err(Error::Input(crate::error::InputError::new(
-            speed_src,
-            "rudder",
+        return Err(Error::Input(src.rudder.error(
             format!(
                 "with {rudder_deg} deg rudder the heading did not change 180 deg within {:.0} s",
                 limit

@@ -8,7 +8,7 @@
 use serde::Serialize;
 
 use super::imo::{self, Verdict};
-use super::{Conditions, ExceedanceRow, Run, Sample, Setup, exceedances};
+use super::{Conditions, ExceedanceRow, Run, Sample, Setup, Sources, exceedances};
 use crate::error::Error;
 use crate::units::{deg, rad};
 
@@ -31,18 +31,14 @@ pub struct Zigzag {
 }
 
 /// Zig-zag with rudder `rudder_deg` and heading check `check_deg` (10/10, 20/20, ...),
-/// starboard first.
-pub fn run(
-    setup: &Setup,
-    rudder_deg: f64,
-    check_deg: f64,
-    speed_src: &str,
-) -> Result<Zigzag, Error> {
+/// starboard first for a positive rudder angle, port first for a negative one.
+pub fn run(setup: &Setup, rudder_deg: f64, check_deg: f64, src: &Sources) -> Result<Zigzag, Error> {
     let a = rudder_deg.abs();
-    let mut run = Run::start(setup, speed_src)?;
-    run.vessel.rudder_order = rad(a);
+    let mut run = Run::start(setup, src)?;
+    // The direction the rudder is currently ordered.
+    let mut side = if rudder_deg < 0.0 { -1.0 } else { 1.0 };
+    run.vessel.rudder_order = rad(side * a);
     let limit = run.limit_s(100.0);
-    let mut side = 1.0; // the direction the rudder is currently ordered
     let mut reversals: Vec<f64> = Vec::with_capacity(4);
     let mut overshoots: Vec<(f64, f64)> = Vec::with_capacity(3); // (deg, time of peak)
     let mut extreme = 0.0f64;
@@ -73,9 +69,7 @@ pub fn run(
     }
     run.finish();
     if overshoots.len() < 2 {
-        return Err(Error::Input(crate::error::InputError::new(
-            speed_src,
-            "rudder",
+        return Err(Error::Input(src.rudder.error(
             format!(
                 "the {a}/{check_deg} zig-zag did not complete two overshoots within {limit:.0} s"
             ),

@@ -34,7 +34,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{Checker, Error, InputError};
 use crate::manoeuvre::report::Report;
-use crate::manoeuvre::{self, Kind, Orders, Setup};
+use crate::manoeuvre::{self, Kind, Orders, Setup, Sources};
 use crate::ship::shallow::kijima::FactorSet;
 use crate::ship::{Integrator, ModelOptions, library};
 use crate::units::kn_to_ms;
@@ -95,6 +95,25 @@ pub struct ManoeuvreSpec {
     pub astern_rpm: Option<f64>,
 }
 
+/// Names become file names: letters, digits, '-', '_' and '.', not starting with '.'.
+fn check_name(source: &str, field: &str, name: &str) -> Result<(), InputError> {
+    let ok = !name.is_empty()
+        && !name.starts_with('.')
+        && name
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || "-_.".contains(c));
+    if ok {
+        Ok(())
+    } else {
+        Err(InputError::new(
+            source,
+            field,
+            format!("'{name}' cannot be used as a file name"),
+            "use letters, digits, '-', '_' and '.', not starting with '.'",
+        ))
+    }
+}
+
 /// A loaded scenario: the file and the directory its relative paths start from.
 #[derive(Debug, Clone)]
 pub struct Scenario {
@@ -123,8 +142,21 @@ impl Scenario {
                 "add at least one [[manoeuvre]] table",
             ));
         }
+        check_name(source, "scenario.name", &file.scenario.name)?;
         for (i, m) in file.manoeuvres.iter().enumerate() {
             let f = |k: &str| format!("manoeuvre[{i}].{k}");
+            check_name(source, &f("name"), &m.name)?;
+            if file.manoeuvres[..i].iter().any(|o| o.name == m.name) {
+                return Err(InputError::new(
+                    source,
+                    f("name"),
+                    format!(
+                        "'{}' names an earlier case too; its track would be overwritten",
+                        m.name
+                    ),
+                    "give every case its own name",
+                ));
+            }
             if let Some(v) = m.rudder_deg {
                 c.within(&f("rudder_deg"), v, -90.0, 90.0)?;
             }
@@ -183,13 +215,25 @@ impl Scenario {
         let s = &self.file.scenario;
         let mut out = Vec::with_capacity(self.file.manoeuvres.len());
         for (i, m) in self.file.manoeuvres.iter().enumerate() {
-            let field = |k: &str| format!("{} manoeuvre[{i}].{k}", self.source);
             let ship_ref = if library::bundled_text(&m.ship).is_some() {
                 m.ship.clone()
             } else {
                 self.base_dir.join(&m.ship).display().to_string()
             };
-            let ship = library::load(&ship_ref)?;
+            let ship = library::load(&ship_ref).map_err(|e| {
+                // A ship file that cannot be read is this scenario's field; a bad ship file
+                // keeps its own file and field.
+                if e.source == ship_ref && e.field.is_empty() {
+                    InputError::new(
+                        &self.source,
+                        format!("manoeuvre[{i}].ship"),
+                        format!("'{}' {}", m.ship, e.problem.trim_start_matches("is ")),
+                        "give a bundled name (`narrows ships` lists them) or a ship file path relative to the scenario",
+                    )
+                } else {
+                    e
+                }
+            })?;
             let depth = match (m.depth_m, m.h_over_t) {
                 (Some(h), _) => h,
                 (None, Some(r)) => r * ship.draught,
@@ -206,13 +250,18 @@ impl Scenario {
                 },
                 ship,
             };
-            setup.validate(&field("depth_m"), &field("speed_kn"), &field("dt_s"))?;
+            let depth_field = if m.h_over_t.is_some() {
+                "h_over_t"
+            } else {
+                "depth_m"
+            };
+            let src = Sources::scenario(&self.source, i, depth_field);
             let orders = Orders {
                 rudder_deg: m.rudder_deg,
                 heading_check_deg: m.heading_check_deg,
                 astern_rpm: m.astern_rpm,
             };
-            let report = manoeuvre::run(m.kind, &setup, &orders, &field("speed_kn"))?;
+            let report = manoeuvre::run(m.kind, &setup, &orders, &src)?;
             out.push((m.name.clone(), report));
         }
         Ok(out)

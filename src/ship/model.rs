@@ -152,7 +152,7 @@ impl Ship {
         let (added, coriolis_kind) = match &file.hull {
             HullSpec::Polynomial(h) => {
                 let a = match h.added_mass {
-                    AddedMassSpec::ThesisEq28 => {
+                    AddedMassSpec::ThesisEq28 {} => {
                         // Eq 2.8, multiplicative reading (formulas.md section 5).
                         let k11 = 0.5 * t / l;
                         let k22 = 2.0 * t / b * (1.0 - 0.5 * b / l);

@@ -193,7 +193,7 @@ impl PolynomialHull {
             // X'uu u'^2 (rho/2) V^2 L T with X'uu = -C_TL m' is R = C_TL m u^2 / L
             // (formulas.md section 3, note a).
             ResistanceSpec::CTl { c_tl } => c_tl * mass_kg / lpp_m,
-            ResistanceSpec::Calibrated => 0.0,
+            ResistanceSpec::Calibrated {} => 0.0,
         };
         Self {
             x,

@@ -153,8 +153,9 @@ pub enum TrimCorrection {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum AddedMassSpec {
-    /// Thesis eq 2.8 (multiplicative reading, formulas.md section 5).
-    ThesisEq28,
+    /// Thesis eq 2.8 (multiplicative reading, formulas.md section 5). A struct variant, so
+    /// that unknown keys beside `kind` are refused.
+    ThesisEq28 {},
     /// Acceleration derivatives in the hull's prime system, with their usual (negative) signs.
     Prime {
         xudot: f64,
@@ -171,7 +172,7 @@ pub enum ResistanceSpec {
     /// Thesis: X'uu = -C_TL m' (formulas.md section 3, note a); the design rpm is solved.
     CTl { c_tl: f64 },
     /// R = k u|u| with k solved so that the design speed at the design rpm is self-propelled.
-    Calibrated,
+    Calibrated {},
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -31,6 +31,40 @@ impl ShipFile {
         )?;
         if let Some(v) = p.displacement_m3 {
             c.positive("particulars.displacement_m3", v)?;
+            let cb = v / (p.lpp_m * p.beam_m * p.draught_m);
+            if (cb / p.block_coefficient - 1.0).abs() > 0.1 {
+                return Err(InputError::new(
+                    source,
+                    "particulars.displacement_m3",
+                    format!(
+                        "{v} m^3 means Cb = {cb:.3} with these L, B and T, not the {} given",
+                        p.block_coefficient
+                    ),
+                    "make displacement_m3 and block_coefficient agree (within 10 %), or leave displacement_m3 out",
+                ));
+            }
+        }
+        if p.trim_m.abs() >= p.draught_m {
+            return Err(InputError::new(
+                source,
+                "particulars.trim_m",
+                format!(
+                    "a trim of {} m is not less than the draught of {} m",
+                    p.trim_m, p.draught_m
+                ),
+                "give the trim T_aft - T_fwd in metres",
+            ));
+        }
+        if p.draught_m >= p.beam_m {
+            return Err(InputError::new(
+                source,
+                "particulars.draught_m",
+                format!(
+                    "a draught of {} m is not less than the beam of {} m",
+                    p.draught_m, p.beam_m
+                ),
+                "check the draught and beam (they are in metres)",
+            ));
         }
         if p.beam_m >= p.lpp_m {
             return Err(InputError::new(
@@ -61,7 +95,7 @@ impl ShipFile {
         let pr = &self.propeller;
         c.positive("propeller.diameter_m", pr.diameter_m)?;
         c.within("propeller.thrust_deduction", pr.thrust_deduction, 0.0, 0.9)?;
-        c.positive("propeller.max_rpm", pr.max_rpm)?;
+        c.within("propeller.max_rpm", pr.max_rpm, 1.0, 3000.0)?;
         c.positive("propeller.rpm_rate_rpm_per_s", pr.rpm_rate_rpm_per_s)?;
         if let Some(rpm) = self.design.rpm
             && rpm > pr.max_rpm
@@ -121,6 +155,15 @@ impl ShipFile {
         match &self.hull {
             HullSpec::Polynomial(h) => h.validate(&c, self.design.rpm.is_some()),
             HullSpec::Mmg(h) => {
+                if self.design.rpm.is_some() {
+                    return Err(InputError::new(
+                        source,
+                        "design.rpm",
+                        "is given, but an MMG hull's resistance R'0 is known, so the design rpm \
+                         is solved for self-propulsion",
+                        "remove design.rpm",
+                    ));
+                }
                 if !matches!(pr.model, PropellerModelSpec::Mmg { .. }) {
                     return Err(InputError::new(
                         source,
@@ -138,6 +181,14 @@ impl ShipFile {
 impl PolynomialSpec {
     fn validate(&self, c: &Checker, has_design_rpm: bool) -> Result<(), InputError> {
         let src = c.source;
+        if self.velocity == VelocityForm::Absolute && self.reference_speed_kn.is_some() {
+            return Err(InputError::new(
+                src,
+                "hull.reference_speed_kn",
+                "is given, but velocity = \"absolute\" uses no reference speed",
+                "remove it, or set velocity = \"perturbation\"",
+            ));
+        }
         if self.velocity == VelocityForm::Perturbation {
             match self.reference_speed_kn {
                 Some(v) => {
@@ -193,7 +244,7 @@ impl PolynomialSpec {
                     ));
                 }
             }
-            ResistanceSpec::Calibrated => {
+            ResistanceSpec::Calibrated {} => {
                 if !has_design_rpm {
                     return Err(InputError::new(
                         src,
@@ -324,6 +375,7 @@ impl MmgSpec {
             c.finite(&format!("hull.rudder.{k}"), v)?;
         }
         c.positive("hull.rudder.f_alpha", r.f_alpha)?;
+        c.within("hull.rudder.tr", r.tr, 0.0, 0.9)?;
         c.positive("hull.rudder.epsilon", r.epsilon)?;
         Ok(())
     }
