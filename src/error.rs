@@ -156,7 +156,7 @@ pub enum Error {
     Input(#[from] InputError),
     #[error(transparent)]
     Diverged(#[from] Divergence),
-    #[error("{context}: {source}")]
+    #[error("{context}")]
     Io {
         context: String,
         #[source]

@@ -196,6 +196,7 @@ fn manoeuvre_cmd(a: ManoeuvreArgs) -> anyhow::Result<()> {
             validity: a.validity,
             shallow_factors: a.shallow_factors,
         },
+        label: None,
         ship,
     };
     let orders = Orders {

@@ -89,8 +89,23 @@ pub struct Exceedance {
     pub steps: u64,
     /// Simulated time spent outside, s.
     pub time_s: f64,
-    /// The first input found outside, for the report.
-    pub first_input: Option<&'static str>,
+    /// The inputs found outside, in the order first seen (up to four).
+    pub inputs: [Option<&'static str>; 4],
+}
+
+impl Exceedance {
+    /// The inputs found outside, joined for a report: `h_over_t, block_coefficient`.
+    pub fn inputs_text(&self) -> String {
+        self.inputs
+            .iter()
+            .flatten()
+            .copied()
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+    pub fn first_input(&self) -> Option<&'static str> {
+        self.inputs[0]
+    }
 }
 
 /// Per-vessel tally of exceedances, with a fixed slot per model.
@@ -100,12 +115,18 @@ pub struct ValidityTally {
 }
 
 impl ValidityTally {
-    /// Note that `model` was evaluated outside its box (on `input`) for one step of `dt` s.
-    pub fn note(&mut self, model: Model, input: &'static str, dt: f64) {
+    /// Note that `model` was evaluated outside its box, on `inputs`, for one step of `dt` s.
+    pub fn note(&mut self, model: Model, inputs: &[&'static str], dt: f64) {
         let e = &mut self.slots[model.slot()];
         e.steps += 1;
         e.time_s += dt;
-        e.first_input.get_or_insert(input);
+        for input in inputs {
+            if !e.inputs.contains(&Some(input))
+                && let Some(free) = e.inputs.iter_mut().find(|x| x.is_none())
+            {
+                *free = Some(input);
+            }
+        }
     }
     pub fn get(&self, model: Model) -> Exceedance {
         self.slots[model.slot()]
@@ -138,12 +159,13 @@ mod tests {
     fn tally_counts_steps_and_time() {
         let mut t = ValidityTally::default();
         assert!(t.is_clean());
-        t.note(Model::BarrassSquat, "h_over_t", 0.1);
-        t.note(Model::BarrassSquat, "speed", 0.1);
+        t.note(Model::BarrassSquat, &["h_over_t"], 0.1);
+        t.note(Model::BarrassSquat, &["speed", "h_over_t"], 0.1);
         let e = t.get(Model::BarrassSquat);
         assert_eq!(e.steps, 2);
         assert!((e.time_s - 0.2).abs() < 1e-12);
-        assert_eq!(e.first_input, Some("h_over_t"));
+        assert_eq!(e.first_input(), Some("h_over_t"));
+        assert_eq!(e.inputs_text(), "h_over_t, speed");
         assert_eq!(t.exceeded().count(), 1);
     }
 }

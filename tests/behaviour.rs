@@ -324,7 +324,7 @@ fn validity_exceedances_are_counted_per_step() {
     let k = v.validity.get(Model::KijimaShallowWater);
     assert_eq!(k.steps, 250);
     assert!((k.time_s - 50.0).abs() < 1e-9);
-    assert_eq!(k.first_input, Some("block_coefficient"));
+    assert_eq!(k.inputs_text(), "block_coefficient");
     assert!(
         run(f64::INFINITY, ValidityPolicy::Clamp)
             .validity
@@ -333,8 +333,11 @@ fn validity_exceedances_are_counted_per_step() {
     let clamped = run(1.1 * ship.draught, ValidityPolicy::Clamp);
     let extra = run(1.1 * ship.draught, ValidityPolicy::Extrapolate);
     assert_eq!(
-        clamped.validity.get(Model::KijimaShallowWater).first_input,
-        Some("h_over_t")
+        clamped
+            .validity
+            .get(Model::KijimaShallowWater)
+            .inputs_text(),
+        "h_over_t, block_coefficient"
     );
     assert!(extra.sensed.factors.yv > clamped.sensed.factors.yv);
 }

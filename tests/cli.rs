@@ -103,6 +103,10 @@ fn bad_flags_exit_2_and_name_the_flag() {
         (vec!["--speed-kn", "NaN"], "--speed-kn"),
         (vec!["--dt", "0"], "--dt"),
         (vec!["--rudder-deg", "60"], "--rudder-deg"),
+        (vec!["--rudder-deg", "0.2"], "--rudder-deg"),
+        (vec!["--speed-kn", "0.0001"], "--speed-kn"),
+        (vec!["--heading-check-deg", "10"], "--heading-check-deg"),
+        (vec!["--astern-rpm", "-10"], "--astern-rpm"),
     ] {
         let mut a = vec!["manoeuvre", "turning", "--ship", "thesis", "--track", t];
         a.extend(args.iter().copied());
@@ -265,6 +269,39 @@ fn bad_scenario_file_exits_2() {
         err.contains("s.toml") && err.contains("depth") && err.contains("fix:"),
         "{err}"
     );
+    for (case, field) in [
+        (
+            "name = \"../escape\"\nkind = \"turning\"\nship = \"thesis\"\n",
+            "manoeuvre[0].name",
+        ),
+        (
+            "name = \"a\"\nkind = \"turning\"\nship = \"nothere.toml\"\n",
+            "manoeuvre[0].ship",
+        ),
+        (
+            "name = \"a\"\nkind = \"turning\"\nship = \"thesis\"\nrudder_deg = 80.0\n",
+            "manoeuvre[0].rudder_deg",
+        ),
+    ] {
+        std::fs::write(
+            &p,
+            format!("[scenario]\nname = \"x\"\n[[manoeuvre]]\n{case}"),
+        )
+        .unwrap();
+        let o = narrows(&["run", p.to_str().unwrap(), "--out", "o"], dir.path());
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert!(
+            err.contains("s.toml") && err.contains(field),
+            "{field}: {err}"
+        );
+    }
+    let twice = "[[manoeuvre]]\nname = \"a\"\nkind = \"turning\"\nship = \"thesis\"\n";
+    std::fs::write(&p, format!("[scenario]\nname = \"x\"\n{twice}{twice}")).unwrap();
+    let o = narrows(&["run", p.to_str().unwrap()], dir.path());
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("manoeuvre[1].name"), "{}", stderr(&o));
+    assert!(!dir.path().join("o").exists() && !dir.path().join("out").exists());
     std::fs::write(&p, "[scenario]\nname = \"x\"\nwind_kn = 3\n").unwrap();
     let o = narrows(&["run", p.to_str().unwrap()], dir.path());
     assert_eq!(o.status.code(), Some(2));

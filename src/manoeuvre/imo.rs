@@ -62,11 +62,27 @@ impl Verdict {
     }
 }
 
-/// Why a verdict does not apply: not deep water, or not the standard rudder angle.
-pub fn conditions_note(deep: bool, rudder_deg: f64, standard_rudder_deg: f64) -> Option<String> {
+/// The test speed must be at least this fraction of the service speed (MSC.137(76) 4.2.1,
+/// 90 % of the speed at 85 % MCR; narrows takes the ship's design speed as the service speed).
+pub const TEST_SPEED_FRACTION: f64 = 0.9;
+
+/// Why a verdict does not apply: not deep water, too slow an approach, or not the standard
+/// rudder angle. `speed_ratio` is the approach speed over the design speed.
+pub fn conditions_note(
+    deep: bool,
+    speed_ratio: f64,
+    rudder_deg: f64,
+    standard_rudder_deg: f64,
+) -> Option<String> {
     let mut why = Vec::new();
     if !deep {
         why.push("the standard applies in deep, unrestricted water".to_string());
+    }
+    if speed_ratio < TEST_SPEED_FRACTION - 1e-9 {
+        why.push(format!(
+            "the test speed must be at least {:.0} % of the design speed",
+            100.0 * TEST_SPEED_FRACTION
+        ));
     }
     if (rudder_deg.abs() - standard_rudder_deg).abs() > 1e-9 {
         why.push(format!(
@@ -122,9 +138,14 @@ mod tests {
     fn verdicts() {
         let v = Verdict::at_most("tactical diameter", 3.0, 5.0, "L");
         assert!(v.pass && v.applicable);
-        let v = v.outside(conditions_note(false, 20.0, 35.0));
+        let v = v.outside(conditions_note(false, 1.0, 20.0, 35.0));
         assert!(!v.applicable);
         assert!(v.note.unwrap().contains("35 deg"));
-        assert!(conditions_note(true, -35.0, 35.0).is_none());
+        assert!(conditions_note(true, 1.0, -35.0, 35.0).is_none());
+        assert!(
+            conditions_note(true, 0.5, -35.0, 35.0)
+                .unwrap()
+                .contains("90 %")
+        );
     }
 }

@@ -59,7 +59,12 @@ pub fn run(setup: &Setup, rudder_deg: f64, src: &Sources) -> Result<InitialTurni
         )));
     };
     let l = setup.ship.lpp;
-    let why = imo::conditions_note(!setup.depth_m.is_finite(), rudder_deg, 10.0);
+    let why = imo::conditions_note(
+        !setup.depth_m.is_finite(),
+        setup.speed_m_s / setup.ship.design_speed,
+        rudder_deg,
+        10.0,
+    );
     Ok(InitialTurning {
         manoeuvre: "initial_turning",
         conditions: Conditions::of(&run),

@@ -33,6 +33,8 @@ pub struct Setup {
     pub dt_s: f64,
     pub integrator: Integrator,
     pub options: ModelOptions,
+    /// The vessel's name in errors (a scenario's case name); the ship's name if None.
+    pub label: Option<String>,
 }
 
 impl Setup {
@@ -44,6 +46,7 @@ impl Setup {
             dt_s: 0.1,
             integrator: Integrator::Rk4,
             options: ModelOptions::default(),
+            label: None,
             ship,
         }
     }
@@ -326,7 +329,10 @@ impl Run {
     /// Start steady on a straight course, heading north at the origin.
     pub fn start(setup: &Setup, src: &Sources) -> Result<Self, InputError> {
         let mut vessel = Vessel::new(
-            setup.ship.name.clone(),
+            setup
+                .label
+                .clone()
+                .unwrap_or_else(|| setup.ship.name.clone()),
             setup.ship.clone(),
             setup.depth_m,
             setup.options,
@@ -398,7 +404,7 @@ pub fn crossing(fa: f64, fb: f64, level: f64) -> f64 {
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct ExceedanceRow {
     pub model: &'static str,
-    pub input: &'static str,
+    pub inputs: String,
     pub steps: u64,
     pub time_s: f64,
 }
@@ -408,7 +414,7 @@ pub fn exceedances(v: &Vessel) -> Vec<ExceedanceRow> {
         .exceeded()
         .map(|(m, e)| ExceedanceRow {
             model: m.name(),
-            input: e.first_input.unwrap_or(""),
+            inputs: e.inputs_text(),
             steps: e.steps,
             time_s: e.time_s,
         })

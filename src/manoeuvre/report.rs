@@ -119,8 +119,8 @@ pub fn exceedance_text(exc: &[ExceedanceRow]) -> String {
     let mut s = "\nvalidity: empirical models used outside their fitted range:\n".to_string();
     for e in exc {
         s.push_str(&format!(
-            "  {:<30} input {:<18} {:>8} steps  {:>9.1} s\n",
-            e.model, e.input, e.steps, e.time_s
+            "  {:<30} {:>8} steps  {:>9.1} s  outside on {}\n",
+            e.model, e.steps, e.time_s, e.inputs
         ));
     }
     s

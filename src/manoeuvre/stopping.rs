@@ -65,7 +65,12 @@ pub fn run(setup: &Setup, astern_rpm: Option<f64>, src: &Sources) -> Result<Stop
     };
     let l = setup.ship.lpp;
     // Outside the standard: shallow water, or an astern order other than full astern.
-    let mut why = imo::conditions_note(!setup.depth_m.is_finite(), 0.0, 0.0);
+    let mut why = imo::conditions_note(
+        !setup.depth_m.is_finite(),
+        setup.speed_m_s / setup.ship.design_speed,
+        0.0,
+        0.0,
+    );
     if astern_rpm.is_some_and(|n| (rpm_to_rps(n) + setup.ship.design_rps).abs() > 1e-9) {
         let w = "the standard orders full astern".to_string();
         why = Some(why.map_or(w.clone(), |x| format!("{x}; {w}")));

@@ -103,7 +103,12 @@ pub fn run(setup: &Setup, rudder_deg: f64, src: &Sources) -> Result<Turning, Err
     };
     let std_d = 2.0 * u_ss / r_ss;
     let deep = !setup.depth_m.is_finite();
-    let why = imo::conditions_note(deep, rudder_deg, 35.0);
+    let why = imo::conditions_note(
+        deep,
+        setup.speed_m_s / setup.ship.design_speed,
+        rudder_deg,
+        35.0,
+    );
     let imo = vec![
         Verdict::at_most("advance <= 4.5 L", adv / l, imo::ADVANCE_L, "L").outside(why.clone()),
         Verdict::at_most(

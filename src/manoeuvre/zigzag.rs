@@ -81,7 +81,7 @@ pub fn run(setup: &Setup, rudder_deg: f64, check_deg: f64, src: &Sources) -> Res
     let deep = !setup.depth_m.is_finite();
     let mut verdicts = Vec::new();
     if (a - 10.0).abs() < 1e-9 && (check_deg - 10.0).abs() < 1e-9 {
-        let why = imo::conditions_note(deep, a, 10.0);
+        let why = imo::conditions_note(deep, setup.speed_m_s / setup.ship.design_speed, a, 10.0);
         verdicts.push(
             Verdict::at_most(
                 "10/10 first overshoot",
@@ -101,7 +101,7 @@ pub fn run(setup: &Setup, rudder_deg: f64, check_deg: f64, src: &Sources) -> Res
             .outside(why),
         );
     } else if (a - 20.0).abs() < 1e-9 && (check_deg - 20.0).abs() < 1e-9 {
-        let why = imo::conditions_note(deep, a, 20.0);
+        let why = imo::conditions_note(deep, setup.speed_m_s / setup.ship.design_speed, a, 20.0);
         verdicts.push(
             Verdict::at_most(
                 "20/20 first overshoot",

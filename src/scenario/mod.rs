@@ -248,6 +248,7 @@ impl Scenario {
                     validity: s.validity_policy,
                     shallow_factors: s.shallow_water_factors,
                 },
+                label: Some(format!("{} (case '{}')", ship.name, m.name)),
                 ship,
             };
             let depth_field = if m.h_over_t.is_some() {

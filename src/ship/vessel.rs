@@ -269,22 +269,44 @@ impl Vessel {
             let [_, _, _, u, v, _] = self.state;
             let speed = (u * u + v * v).sqrt();
             if speed > 0.0 && !PERTURBATION_BOX.contains((u - hull.reference_speed) / speed) {
-                t.note(Model::PerturbationSpeed, "u_prime", dt);
+                t.note(Model::PerturbationSpeed, &["u_prime"], dt);
             }
         }
-        if memo.squat_box.outside_depth {
-            t.note(Model::BarrassSquat, "h_over_t", dt);
-        } else if memo.squat_box.outside_cb {
-            t.note(Model::BarrassSquat, "block_coefficient", dt);
-        }
-        if memo.kijima_out.depth || memo.kijima_out.nonlinear_deep {
-            t.note(Model::KijimaShallowWater, "h_over_t", dt);
-        } else if memo.kijima_out.block_coefficient && depth.is_finite() {
-            t.note(Model::KijimaShallowWater, "block_coefficient", dt);
-        }
-        if memo.surge_out {
-            t.note(Model::ShallowSurgeResistance, "ukc_over_draught", dt);
-        }
+        let mut note = |model, checks: [(bool, &'static str); 2]| {
+            let mut inputs: [&'static str; 2] = [""; 2];
+            let mut n = 0;
+            for (outside, input) in checks {
+                if outside {
+                    inputs[n] = input;
+                    n += 1;
+                }
+            }
+            if n > 0 {
+                t.note(model, &inputs[..n], dt);
+            }
+        };
+        let (sq, kj) = (memo.squat_box, memo.kijima_out);
+        note(
+            Model::BarrassSquat,
+            [
+                (sq.outside_depth, "h_over_t"),
+                (sq.outside_cb, "block_coefficient"),
+            ],
+        );
+        note(
+            Model::KijimaShallowWater,
+            [
+                (kj.depth || kj.nonlinear_deep, "h_over_t"),
+                (
+                    kj.block_coefficient && depth.is_finite(),
+                    "block_coefficient",
+                ),
+            ],
+        );
+        note(
+            Model::ShallowSurgeResistance,
+            [(memo.surge_out, "ukc_over_draught"), (false, "")],
+        );
     }
 
     /// Set the local depth, m (infinite: deep water); the next `sense` uses it.
@@ -327,7 +349,7 @@ impl Vessel {
         });
         if outside {
             self.validity
-                .note(Model::MmgPropellerQuadrant, "quadrant", dt);
+                .note(Model::MmgPropellerQuadrant, &["quadrant"], dt);
         }
         self.time += dt;
         self.check(&next)?;
