@@ -65,16 +65,24 @@ fn mariner_nomoto_k_and_t() {
 }
 
 /// The 35 deg turning circle against Fossen's own model: MSS `mariner.m` integrated
-/// independently (RK4, dt = 0.1 s, from U0 = 7.7175 m/s, its 40 deg / 5 deg/s rudder) gives,
-/// to starboard, advance 570.2 m and tactical diameter 1029.2 m; to port 596.7 m and 1070.3 m.
+/// independently (RK4, dt = 0.1 s, its 40 deg / 5 deg/s rudder) gives, from U0 = 7.7175 m/s,
+/// advance 570.2 m and tactical diameter 1029.2 m to starboard, 596.7 m and 1070.3 m to port;
+/// and from U0 = 10 kn (mariner.m's U0 argument) 562.7 m and 1029.5 m to starboard.
 /// narrows's port differs in surge only (explicit propeller and calibrated resistance instead of
 /// the net Xu, Xuu, Xuuu curve), so the geometry agrees to a few per cent.
 #[test]
 fn mariner_turning_matches_fossen_model() {
     use narrows::manoeuvre::{Setup, Sources, turning};
     let ship = library::load("mariner").unwrap();
-    let setup = Setup::design(ship);
-    for (rudder, advance, td) in [(35.0, 570.2, 1029.2), (-35.0, 596.7, 1070.3)] {
+    for (speed_kn, rudder, advance, td) in [
+        (None, 35.0, 570.2, 1029.2),
+        (None, -35.0, 596.7, 1070.3),
+        (Some(10.0), 35.0, 562.7, 1029.5),
+    ] {
+        let mut setup = Setup::design(ship.clone());
+        if let Some(v) = speed_kn {
+            setup.speed_m_s = narrows::units::kn_to_ms(v);
+        }
         let t = turning::run(&setup, rudder, &Sources::named("test")).unwrap();
         println!(
             "rudder {rudder}: advance {:.1} m (Fossen {advance}), TD {:.1} m (Fossen {td})",

@@ -337,6 +337,8 @@ impl Run {
             setup.depth_m,
             setup.options,
         );
+        // A perturbation-form hull is taken about the approach speed (mariner.m's U0).
+        vessel.set_reference_speed(setup.speed_m_s);
         let n = vessel.self_propulsion_rps(setup.speed_m_s).ok_or_else(|| {
             src.speed.error(
                 format!(

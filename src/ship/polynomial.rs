@@ -22,7 +22,9 @@
 //! - The surge resistance is explicit: X_R = -k u|u|, with k from C_TL (X'uu = -C_TL m') or
 //!   calibrated to self-propulsion at the design point, times the shallow-water surge factor.
 //!
-//! Perturbation form: the coefficients were measured about U0, and its speed terms are a
+//! Perturbation form: U0 is the nominal speed of a run, as MSS `mariner.m` takes it as an
+//! argument (non-dimensional coefficients hold at any U0); the ship file's `reference_speed_kn`
+//! is the default and the design point. The coefficients were measured about U0, and its speed terms are a
 //! linearisation there (Fossen's Yv v' + Yvu v' u' = Yv v'(1 + u'), whose damping vanishes at
 //! u' = -1 and reverses below). Validity box (our choice; the PMM speed range is not published
 //! in formulas.md): u' = (u - U0)/V in [-0.5, 0.5], speeds straight ahead from 2/3 U0 to 2 U0.
@@ -97,6 +99,9 @@ pub struct StepCoefficients {
     /// Range u' is held in (perturbation form): the box under `Clamp`, unbounded under
     /// `Extrapolate`.
     pub u_prime_range: (f64, f64),
+    /// U0 of the perturbation form for this vessel, m/s: the nominal speed of its run (see
+    /// [`crate::ship::Vessel::set_reference_speed`]); the ship file's value by default.
+    pub reference_speed: f64,
 }
 
 impl PolynomialHull {
@@ -218,6 +223,7 @@ impl PolynomialHull {
             generation: 0,
             folded_for: None,
             u_prime_range: (PERTURBATION_BOX.lo, PERTURBATION_BOX.hi),
+            reference_speed: self.reference_speed,
         }
     }
 
@@ -272,7 +278,7 @@ impl PolynomialHull {
         let up = match self.velocity {
             VelocityForm::Absolute => u * inv,
             VelocityForm::Perturbation => {
-                ((u - self.reference_speed) * inv).clamp(c.u_prime_range.0, c.u_prime_range.1)
+                ((u - c.reference_speed) * inv).clamp(c.u_prime_range.0, c.u_prime_range.1)
             }
         };
         let (pu, pv, pr) = (powers(up), powers(v * inv), powers(r * l * inv));
@@ -310,7 +316,7 @@ impl PolynomialHull {
         let up = match self.velocity {
             VelocityForm::Absolute => u * inv,
             VelocityForm::Perturbation => {
-                ((u - self.reference_speed) * inv).clamp(c.u_prime_range.0, c.u_prime_range.1)
+                ((u - c.reference_speed) * inv).clamp(c.u_prime_range.0, c.u_prime_range.1)
             }
         };
         let pu = powers(up);

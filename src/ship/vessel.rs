@@ -268,7 +268,8 @@ impl Vessel {
         {
             let [_, _, _, u, v, _] = self.state;
             let speed = (u * u + v * v).sqrt();
-            if speed > 0.0 && !PERTURBATION_BOX.contains((u - hull.reference_speed) / speed) {
+            let u0 = self.coefficients.reference_speed;
+            if speed > 0.0 && !PERTURBATION_BOX.contains((u - u0) / speed) {
                 t.note(Model::PerturbationSpeed, &["u_prime"], dt);
             }
         }
@@ -307,6 +308,16 @@ impl Vessel {
             Model::ShallowSurgeResistance,
             [(memo.surge_out, "ukc_over_draught"), (false, "")],
         );
+    }
+
+    /// Set the nominal speed U0 of a perturbation-form hull, m/s (no effect on other hulls):
+    /// the speed its coefficients are taken about, as MSS `mariner.m` takes U0 as an argument.
+    pub fn set_reference_speed(&mut self, u0: f64) {
+        if let HullModel::Polynomial { hull, .. } = &self.ship.model
+            && hull.velocity == VelocityForm::Perturbation
+        {
+            self.coefficients.reference_speed = u0;
+        }
     }
 
     /// Set the local depth, m (infinite: deep water); the next `sense` uses it.

@@ -31,6 +31,7 @@ impl Hull {
             generation: 0,
             folded_for: None,
             u_prime_range: (f64::NEG_INFINITY, f64::INFINITY),
+            reference_speed: 0.0,
         };
         self.update(&Factors::DEEP, 1.0, &mut c);
         c
