@@ -75,6 +75,13 @@ pub struct FourQuadrantPropeller {
     pub thrust_deduction: f64,
 }
 
+/// The rigid-body Coriolis and centripetal terms moved to the right-hand side (thesis eq 2.1
+/// with `+ m u r` restored): X += m v r + m xg r^2, Y -= m u r, N -= m xg u r.
+#[inline(always)]
+fn rigid_body_coriolis(m: f64, xg: f64, [u, v, r]: [f64; 3]) -> [f64; 3] {
+    [m * v * r + m * xg * r * r, -m * u * r, -m * xg * u * r]
+}
+
 impl FourQuadrantPropeller {
     /// Effective thrust Xp at surge speed `u` and `n` rev/s, N (eqs 2.9-2.10).
     #[inline(always)]
@@ -415,7 +422,7 @@ impl Ship {
             HullModel::Polynomial {
                 coriolis: CoriolisForm::RigidBodyOnLeft,
                 ..
-            } => [m * v * r + m * xg * r * r, -m * u * r, -m * xg * u * r],
+            } => rigid_body_coriolis(m, xg, [u, v, r]),
             HullModel::Polynomial {
                 coriolis: CoriolisForm::InCoefficients,
                 ..
@@ -458,12 +465,19 @@ impl Ship {
     ) -> ([f64; 3], bool) {
         match &self.model {
             HullModel::Polynomial {
-                hull, propeller, ..
+                hull,
+                propeller,
+                coriolis,
             } => {
                 let h = hull.forces_folded(c, self.q, self.lpp, nu);
                 let xp = propeller.surge_force(self.rho, nu[0], n);
-                let cor = self.coriolis(nu);
-                ([h[0] + xp + cor[0], h[1] + cor[1], h[2] + cor[2]], false)
+                match coriolis {
+                    CoriolisForm::RigidBodyOnLeft => {
+                        let cor = rigid_body_coriolis(self.mass, self.xg, nu);
+                        ([h[0] + xp + cor[0], h[1] + cor[1], h[2] + cor[2]], false)
+                    }
+                    CoriolisForm::InCoefficients => ([h[0] + xp, h[1], h[2]], false),
+                }
             }
             HullModel::Mmg { .. } => {
                 let (f, out) = self.forces_by_source(c, nu, delta, c.rudder_sin_cos, n);

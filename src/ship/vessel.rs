@@ -71,6 +71,9 @@ struct SenseMemo {
     teff: f64,
     kijima_out: kijima::Outside,
     surge_out: bool,
+    /// (model, inputs outside, how many) for each model outside its box.
+    outside: [(Model, [&'static str; 2], usize); 3],
+    outside_count: usize,
 }
 
 impl Default for SenseMemo {
@@ -81,6 +84,8 @@ impl Default for SenseMemo {
             teff: f64::NAN,
             kijima_out: kijima::Outside::default(),
             surge_out: false,
+            outside: [(Model::BarrassSquat, [""; 2], 0); 3],
+            outside_count: 0,
         }
     }
 }
@@ -155,6 +160,8 @@ pub struct Vessel {
     pub external: [f64; 3],
     pub coefficients: StepCoefficients,
     memo: SenseMemo,
+    /// Whether the hull is a perturbation-form polynomial (its u' box is checked every step).
+    perturbation: bool,
     /// (psi, sin psi, cos psi) at the last anchor.
     heading_anchor: (f64, f64, f64),
     pub validity: ValidityTally,
@@ -188,6 +195,7 @@ impl Vessel {
             external: [0.0; 3],
             coefficients,
             memo: SenseMemo::default(),
+            perturbation: matches!(&ship.model, HullModel::Polynomial { hull, .. } if hull.velocity == VelocityForm::Perturbation),
             heading_anchor: (0.0, 0.0, 1.0),
             validity: ValidityTally::default(),
             options,
@@ -251,6 +259,7 @@ impl Vessel {
             memo.surge_out = surge_out;
             self.sensed.factors = factors;
             self.sensed.surge_factor = surge_factor;
+            self.collect_outside();
         }
         // A sense with dt = 0 (setting up, solving the approach rpm) is not a step of the run.
         if dt > 0.0 {
@@ -261,53 +270,62 @@ impl Vessel {
     }
 
     fn note_exceedances(&mut self, dt: f64) {
-        let (memo, depth) = (&self.memo, self.sensed.depth);
-        let t = &mut self.validity;
-        if let HullModel::Polynomial { hull, .. } = &self.ship.model
-            && hull.velocity == VelocityForm::Perturbation
-        {
+        if self.perturbation {
             let [_, _, _, u, v, _] = self.state;
             let speed = (u * u + v * v).sqrt();
             let u0 = self.coefficients.reference_speed;
             if speed > 0.0 && !PERTURBATION_BOX.contains((u - u0) / speed) {
-                t.note(Model::PerturbationSpeed, &["u_prime"], dt);
+                self.validity
+                    .note(Model::PerturbationSpeed, &["u_prime"], dt);
             }
         }
-        let mut note = |model, checks: [(bool, &'static str); 2]| {
-            let mut inputs: [&'static str; 2] = [""; 2];
+        let memo = &self.memo;
+        for (model, inputs, n) in &memo.outside[..memo.outside_count] {
+            self.validity.note(*model, &inputs[..*n], dt);
+        }
+    }
+
+    /// Gather, once per evaluation of the memo, which models are outside their boxes on which
+    /// inputs, so that every step just replays the list.
+    fn collect_outside(&mut self) {
+        let depth_finite = self.sensed.depth.is_finite();
+        let m = &mut self.memo;
+        let (sq, kj) = (m.squat_box, m.kijima_out);
+        let checks: [(Model, [(bool, &'static str); 2]); 3] = [
+            (
+                Model::BarrassSquat,
+                [
+                    (sq.outside_depth, "h_over_t"),
+                    (sq.outside_cb, "block_coefficient"),
+                ],
+            ),
+            (
+                Model::KijimaShallowWater,
+                [
+                    (kj.depth || kj.nonlinear_deep, "h_over_t"),
+                    (kj.block_coefficient && depth_finite, "block_coefficient"),
+                ],
+            ),
+            (
+                Model::ShallowSurgeResistance,
+                [(m.surge_out, "ukc_over_draught"), (false, "")],
+            ),
+        ];
+        m.outside_count = 0;
+        for (model, pairs) in checks {
+            let mut inputs = [""; 2];
             let mut n = 0;
-            for (outside, input) in checks {
-                if outside {
+            for (out, input) in pairs {
+                if out {
                     inputs[n] = input;
                     n += 1;
                 }
             }
             if n > 0 {
-                t.note(model, &inputs[..n], dt);
+                m.outside[m.outside_count] = (model, inputs, n);
+                m.outside_count += 1;
             }
-        };
-        let (sq, kj) = (memo.squat_box, memo.kijima_out);
-        note(
-            Model::BarrassSquat,
-            [
-                (sq.outside_depth, "h_over_t"),
-                (sq.outside_cb, "block_coefficient"),
-            ],
-        );
-        note(
-            Model::KijimaShallowWater,
-            [
-                (kj.depth || kj.nonlinear_deep, "h_over_t"),
-                (
-                    kj.block_coefficient && depth.is_finite(),
-                    "block_coefficient",
-                ),
-            ],
-        );
-        note(
-            Model::ShallowSurgeResistance,
-            [(memo.surge_out, "ukc_over_draught"), (false, "")],
-        );
+        }
     }
 
     /// Set the nominal speed U0 of a perturbation-form hull, m/s (no effect on other hulls):
