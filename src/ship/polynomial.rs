@@ -273,25 +273,32 @@ impl PolynomialHull {
         if vv <= 1e-12 {
             return [res, 0.0, 0.0];
         }
-        // 1/V as sqrt(vv) * (1/vv): the square root and the division run side by side.
-        let inv = vv.sqrt() * (1.0 / vv);
-        let up = match self.velocity {
-            VelocityForm::Absolute => u * inv,
+        // Each term is written dimensionally, c u'^a v'^b r'^c V^2 = c ud^a v^b (rL)^c V^(2-k)
+        // with k = a + b + c, so that the powers of v and r L do not wait for the square root
+        // and the division (the stages of a step are sequential: latency bounds this).
+        let big_v = vv.sqrt();
+        let inv = big_v * (1.0 / vv);
+        let vpow = [vv, big_v, 1.0, inv, inv * inv];
+        let ud = match self.velocity {
+            VelocityForm::Absolute => u,
             VelocityForm::Perturbation => {
-                ((u - c.reference_speed) * inv).clamp(c.u_prime_range.0, c.u_prime_range.1)
+                ((u - c.reference_speed) * inv).clamp(c.u_prime_range.0, c.u_prime_range.1) * big_v
             }
         };
-        let (pu, pv, pr) = (powers(up), powers(v * inv), powers(r * l * inv));
+        let (pu, pv, pr) = (powers(ud), powers(v), powers(r * l));
         let (mut x, mut y, mut n) = (0.0, 0.0, 0.0);
         for (m, k) in self.monomials.iter().zip(&c.folded) {
-            // Exponents are at most 4 (validated); `min` lets the compiler drop bounds checks.
-            let val = pu[m[0].min(4)] * pv[m[1].min(4)] * pr[m[2].min(4)];
+            // Exponents are at most 4 in all (validated); `min` lets the compiler drop bounds
+            // checks.
+            let val = pu[m[0].min(4)]
+                * pv[m[1].min(4)]
+                * pr[m[2].min(4)]
+                * vpow[(m[0] + m[1] + m[2]).min(4)];
             x += k[0] * val;
             y += k[1] * val;
             n += k[2] * val;
         }
-        let qf = q * vv;
-        [x * qf + res, y * qf, n * qf * l]
+        [x * q + res, y * q, n * q * l]
     }
 
     /// Hull forces split into (without rudder terms, rudder terms), in N and N m, plus the
