@@ -395,12 +395,13 @@ impl Vessel {
     fn check(&self, x: &StateVec) -> Result<(), Divergence> {
         let ship = &self.ship;
         let v_ref = ship.design_speed.max(1.0);
-        let speed = (x[3] * x[3] + x[4] * x[4]).sqrt();
+        let speed2 = x[3] * x[3] + x[4] * x[4];
+        let v_max = 3.0 * v_ref + 5.0;
         let reason = if x.iter().any(|v| !v.is_finite()) {
             Some("a state variable is not finite".to_string())
-        } else if speed > 3.0 * v_ref + 5.0 {
-            Some(format!("runaway speed {speed:.2} m/s"))
-        } else if x[5].abs() > 20.0 * v_ref / ship.lpp {
+        } else if speed2 > v_max * v_max {
+            Some(format!("runaway speed {:.2} m/s", speed2.sqrt()))
+        } else if x[5].abs() * ship.lpp > 20.0 * v_ref {
             Some(format!("runaway yaw rate {:.4} rad/s", x[5]))
         } else {
             None
