@@ -56,6 +56,8 @@ pub struct Term {
     pub trim_b: f64,
     /// The rigid-body part inside a total coefficient (`in_coefficients` hulls), else 0.
     pub rigid: f64,
+    /// The hydrodynamic part, coef - rigid: what trim and depth corrections scale.
+    pub hydro: f64,
     /// Index of its (u, v, r) monomial in [`PolynomialHull::monomials`].
     pub monomial: usize,
     /// Slot of its Kijima factor in [`Factors::slots`] (`Factors::NONE` if uncorrected).
@@ -70,7 +72,8 @@ pub struct PolynomialHull {
     /// The distinct (u, v, r) exponents of every term of X, Y and N. The rudder angle is held
     /// through a step, so its powers are folded into one coefficient triple per monomial once
     /// per step, and the RK4 stages evaluate each monomial once for all three forces.
-    pub monomials: Vec<[usize; 3]>,
+    /// Each is [a, b, c, a + b + c].
+    pub monomials: Vec<[usize; 4]>,
     pub prime: PrimeSystem,
     pub velocity: VelocityForm,
     /// U0, m/s (perturbation form only).
@@ -138,7 +141,7 @@ impl PolynomialHull {
             let nv = find(&spec.n, (0, 1, 0, 0)).unwrap_or(0.0);
             if nv != 0.0 { -0.27 * yv / nv } else { 0.0 }
         };
-        let mut monomials: Vec<[usize; 3]> = Vec::new();
+        let mut monomials: Vec<[usize; 4]> = Vec::new();
         let mut build = |force: char,
                          table: &std::collections::BTreeMap<String, f64>|
          -> Vec<Term> {
@@ -166,7 +169,7 @@ impl PolynomialHull {
                         (TrimCorrection::Inoue1981, 'N', (0, 0, 1, 0)) => 0.3,
                         _ => 0.0,
                     };
-                    let m = [e.0 as usize, e.1 as usize, e.2 as usize];
+                    let m = [e.0, e.1, e.2, e.0 + e.1 + e.2].map(usize::from);
                     let monomial = monomials.iter().position(|x| *x == m).unwrap_or_else(|| {
                         monomials.push(m);
                         monomials.len() - 1
@@ -183,6 +186,7 @@ impl PolynomialHull {
                         e,
                         trim_b,
                         rigid,
+                        hydro: coef - rigid,
                         monomial,
                         kijima,
                     }
@@ -236,7 +240,7 @@ impl PolynomialHull {
             (&self.n, &mut out.n),
         ] {
             for (t, o) in terms.iter().zip(out.iter_mut()) {
-                *o = t.rigid + (t.coef - t.rigid) * (1.0 + t.trim_b * tau) * slots[t.kijima];
+                *o = t.rigid + t.hydro * (1.0 + t.trim_b * tau) * slots[t.kijima];
             }
         }
         out.resistance = self.resistance_k * surge_factor;
@@ -278,7 +282,7 @@ impl PolynomialHull {
         // and the division (the stages of a step are sequential: latency bounds this).
         let big_v = vv.sqrt();
         let inv = big_v * (1.0 / vv);
-        let vpow = [vv, big_v, 1.0, inv, inv * inv];
+        let vpow = [vv, big_v, 1.0, inv, inv * inv, 0.0, 0.0, 0.0];
         let ud = match self.velocity {
             VelocityForm::Absolute => u,
             VelocityForm::Perturbation => {
@@ -288,12 +292,9 @@ impl PolynomialHull {
         let (pu, pv, pr) = (powers(ud), powers(v), powers(r * l));
         let (mut x, mut y, mut n) = (0.0, 0.0, 0.0);
         for (m, k) in self.monomials.iter().zip(&c.folded) {
-            // Exponents are at most 4 in all (validated); `min` lets the compiler drop bounds
-            // checks.
-            let val = pu[m[0].min(4)]
-                * pv[m[1].min(4)]
-                * pr[m[2].min(4)]
-                * vpow[(m[0] + m[1] + m[2]).min(4)];
+            // Exponents and orders are at most 4 (validated); the tables have 8 entries, so
+            // masking with 7 lets the compiler drop the bounds checks.
+            let val = pu[m[0] & 7] * pv[m[1] & 7] * pr[m[2] & 7] * vpow[m[3] & 7];
             x += k[0] * val;
             y += k[1] * val;
             n += k[2] * val;
@@ -367,10 +368,11 @@ impl PolynomialHull {
     }
 }
 
+/// 1, x, ..., x^4, padded to 8 entries (see `forces_folded`).
 #[inline]
-fn powers(x: f64) -> [f64; 5] {
+fn powers(x: f64) -> [f64; 8] {
     let x2 = x * x;
-    [1.0, x, x2, x2 * x, x2 * x2]
+    [1.0, x, x2, x2 * x, x2 * x2, 0.0, 0.0, 0.0]
 }
 
 fn find(table: &std::collections::BTreeMap<String, f64>, e: Exponents) -> Option<f64> {
