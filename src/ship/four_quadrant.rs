@@ -26,16 +26,27 @@ pub struct Fit {
     pub cb_switch: f64,
 }
 
+impl Fit {
+    /// The thesis's coefficients (eq 2.10).
+    pub const THESIS: Fit = Fit {
+        ct0: -0.833,
+        cct: 1.02,
+        cst: -0.332,
+        ccct: 0.099,
+        csst: -0.671,
+        cb_switch: 0.9336,
+    };
+
+    /// KT at J = 0 (bollard, first branch with cB = 1): CT0 + CcT times (pi/8) (0.7 pi)^2.
+    pub const fn kt_bollard(&self) -> f64 {
+        let c = 0.7 * std::f64::consts::PI;
+        (self.ct0 + self.cct) * std::f64::consts::PI / 8.0 * c * c
+    }
+}
+
 impl Default for Fit {
     fn default() -> Self {
-        Self {
-            ct0: -0.833,
-            cct: 1.02,
-            cst: -0.332,
-            ccct: 0.099,
-            csst: -0.671,
-            cb_switch: 0.9336,
-        }
+        Self::THESIS
     }
 }
 
@@ -130,6 +141,15 @@ mod tests {
         let quad = f.ccct * cb * cb + f.csst * sb * sb;
         assert!((lin - 0.00031).abs() < 2e-5, "{lin}");
         assert!((quad - 0.00014).abs() < 2e-5, "{quad}");
+    }
+
+    /// The closed-form bollard KT equals the fit evaluated at J = 0 (14.8: 0.3551).
+    #[test]
+    fn bollard_kt() {
+        let (ct, _) = Fit::THESIS.ct(0.0, 1.0, 1.0);
+        let kt = ct * std::f64::consts::PI / 8.0 * (0.7 * std::f64::consts::PI).powi(2);
+        assert!((Fit::THESIS.kt_bollard() - kt).abs() < 1e-15);
+        assert!((kt - 0.3551).abs() < 1e-4);
     }
 
     #[test]

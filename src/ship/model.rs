@@ -99,8 +99,6 @@ pub struct Ship {
     pub name: String,
     pub description: String,
     pub source: String,
-    /// The ship file it was built from (for reports and the run log).
-    pub file: ShipFile,
     pub lpp: f64,
     pub beam: f64,
     pub draught: f64,
@@ -314,7 +312,6 @@ impl Ship {
             rps_rate: rpm_to_rps(pr.rpm_rate_rpm_per_s),
             q: 0.5 * rho * area,
             rho,
-            file,
         };
         super::calibration::calibrate_design_point(&mut ship, source)?;
         Ok(ship)
@@ -391,18 +388,7 @@ impl Ship {
             } => {
                 let h = hull.forces(c, self.q, self.lpp, u, v, r);
                 let w = propeller.working(self.rho, self.lpp, u, v, r, n);
-                let rud = rudder.forces(
-                    self.rho,
-                    self.lpp,
-                    propeller.diameter,
-                    &w,
-                    u,
-                    v,
-                    r,
-                    n,
-                    delta,
-                    delta_sin_cos,
-                );
+                let rud = rudder.forces(self.rho, propeller.diameter, &w, n, delta, delta_sin_cos);
                 let forces = Forces {
                     hull: h,
                     rudder: rud,

@@ -36,8 +36,8 @@
 
 use super::shallow::kijima::Factors;
 use super::spec::{
-    CoriolisForm, Exponents, PolynomialSpec, PrimeSystem, ResistanceSpec, TrimCorrection,
-    VelocityForm, parse_monomial,
+    CoriolisForm, Exponents, PolynomialSpec, ResistanceSpec, TrimCorrection, VelocityForm,
+    parse_monomial,
 };
 
 /// The fitted range of u' = (u - U0)/V for perturbation-form hulls (module header).
@@ -74,7 +74,6 @@ pub struct PolynomialHull {
     /// per step, and the RK4 stages evaluate each monomial once for all three forces.
     /// Each is [a, b, c, a + b + c].
     pub monomials: Vec<[usize; 4]>,
-    pub prime: PrimeSystem,
     pub velocity: VelocityForm,
     /// U0, m/s (perturbation form only).
     pub reference_speed: f64,
@@ -209,7 +208,6 @@ impl PolynomialHull {
             y,
             n,
             monomials,
-            prime: spec.prime_system,
             velocity: spec.velocity,
             reference_speed: spec.reference_speed_kn.map_or(0.0, crate::units::kn_to_ms),
             resistance_k,

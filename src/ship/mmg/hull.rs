@@ -49,9 +49,11 @@ impl Hull {
     pub fn update(&self, f: &Factors, surge_factor: f64, out: &mut StepCoefficients) {
         let s = &self.spec;
         let (y, n) = self.deep_sway_yaw();
-        for (i, (nv, nr)) in SWAY_YAW_TERMS.iter().enumerate() {
-            out.y[i] = y[i] * f.for_term('Y', *nv, *nr);
-            out.n[i] = n[i] * f.for_term('N', *nv, *nr);
+        // The slots of Factors::slots are in SWAY_YAW_TERMS order: Y in 0..6, N in 6..12.
+        let slots = f.slots();
+        for i in 0..SWAY_YAW_TERMS.len() {
+            out.y[i] = y[i] * slots[i];
+            out.n[i] = n[i] * slots[6 + i];
         }
         out.x.copy_from_slice(&[s.xvv, s.xvr, s.xrr, s.xvvvv]);
         out.resistance = s.r0 * surge_factor;
@@ -89,5 +91,19 @@ impl Hull {
         }
         let qf = q * uu;
         [x * qf, y * qf, n * qf * l]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `update` reads the Kijima factors by position: SWAY_YAW_TERMS must follow the slot order.
+    #[test]
+    fn sway_yaw_terms_follow_the_kijima_slots() {
+        for (i, (nv, nr)) in SWAY_YAW_TERMS.iter().enumerate() {
+            assert_eq!(Factors::slot('Y', *nv, *nr), i);
+            assert_eq!(Factors::slot('N', *nv, *nr), 6 + i);
+        }
     }
 }

@@ -33,17 +33,13 @@ pub struct Working {
     pub ua: f64,
     /// True outside the measured first quadrant.
     pub outside: bool,
+    /// Speed U, drift angle beta = atan2(-v, u) and r' = r L / U at this state, for the rudder.
+    pub big_u: f64,
+    pub beta: f64,
+    pub r_prime: f64,
 }
 
 impl Propeller {
-    /// KT of the fit at J = 0, the bollard condition, for the fallback scale.
-    fn fallback_scale(&self) -> f64 {
-        let fit = Fit::default();
-        let (ct, _) = fit.ct(0.0, 1.0, 1.0);
-        let kt_fit0 = ct * std::f64::consts::PI / 8.0 * (0.7 * std::f64::consts::PI).powi(2);
-        self.kt[0] / kt_fit0
-    }
-
     #[inline]
     pub fn working(&self, rho: f64, l: f64, u: f64, v: f64, r: f64, n: f64) -> Working {
         let big_u = (u * u + v * v).sqrt();
@@ -72,14 +68,22 @@ impl Propeller {
                 kt,
                 ua,
                 outside: false,
+                big_u,
+                beta,
+                r_prime: rp,
             }
         } else {
-            let thrust = self.fallback_scale() * Fit::default().thrust(rho, ua, n, d);
+            // Scaled so that the fit's bollard KT equals the MMG curve's.
+            let scale = self.kt[0] / Fit::THESIS.kt_bollard();
+            let thrust = scale * Fit::THESIS.thrust(rho, ua, n, d);
             Working {
                 x: effective_thrust(thrust, self.thrust_deduction),
                 kt: 0.0,
                 ua,
                 outside: n != 0.0,
+                big_u,
+                beta,
+                r_prime: rp,
             }
         }
     }

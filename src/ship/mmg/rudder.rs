@@ -31,27 +31,18 @@ pub struct Rudder {
 }
 
 impl Rudder {
-    #[allow(clippy::too_many_arguments)]
+    /// Rudder forces; the state's U, beta and r' come with the propeller's working point.
     #[inline]
     pub fn forces(
         &self,
         rho: f64,
-        l: f64,
         dp: f64,
         p: &Working,
-        u: f64,
-        v: f64,
-        r: f64,
         n: f64,
         delta: f64,
         delta_sin_cos: (f64, f64),
     ) -> [f64; 3] {
-        let big_u = (u * u + v * v).sqrt();
-        let (beta, rp) = if big_u > 1e-9 {
-            ((-v).atan2(u), r * l / big_u)
-        } else {
-            (0.0, 0.0)
-        };
+        let (big_u, beta, rp) = (p.big_u, p.beta, p.r_prime);
         let ua = p.ua;
         // KT may be negative beyond the zero-thrust J (the slipstream then slows the inflow, as
         // in the paper); outside the first quadrant KT = 0 and this reduces to uA.

@@ -135,12 +135,6 @@ impl Factors {
             self.nvvv, self.nvvr, self.nvrr, self.nrrr, 1.0,
         ]
     }
-
-    /// The factor for the sway (`force = 'Y'`) or yaw (`'N'`) derivative with `nv` powers of v
-    /// and `nr` powers of r. Derivatives that Kijima does not correct get 1.
-    pub fn for_term(&self, force: char, nv: u8, nr: u8) -> f64 {
-        self.slots()[Self::slot(force, nv, nr)]
-    }
 }
 
 /// What the evaluation found about the box.
