@@ -48,9 +48,14 @@ pub fn width_of_influence_m(block_coefficient: f64, beam_m: f64) -> f64 {
     (7.7 + 20.0 * (1.0 - block_coefficient).powi(2)) * beam_m
 }
 
+/// Barrass's blockage factor K = 5.74 S^0.76, clipped to 1 <= K <= 2.
+pub fn k_factor(blockage: f64) -> f64 {
+    (5.74 * blockage.powf(0.76)).clamp(1.0, 2.0)
+}
+
 /// B3 with a given blockage S.
 pub fn b3(block_coefficient: f64, blockage: f64, speed_m_s: f64) -> (f64, f64) {
-    let k = (5.74 * blockage.powf(0.76)).clamp(1.0, 2.0);
+    let k = k_factor(blockage);
     (squat_m(k, block_coefficient, speed_m_s, 0.0), k)
 }
 
@@ -108,7 +113,7 @@ pub fn open_water_box(block_coefficient: f64, beam_m: f64, draught_m: f64, depth
     let s = open_water_blockage(block_coefficient, beam_m, draught_m, depth_m);
     Output {
         max_squat_m: 0.0,
-        k: (5.74 * s.powf(0.76)).clamp(1.0, 2.0),
+        k: k_factor(s),
         outside_cb: !CB_BOX.contains(block_coefficient),
         outside_depth: !H_OVER_T_BOX.contains(depth_m / draught_m),
     }
