@@ -7,6 +7,7 @@ use std::process::ExitCode;
 use anyhow::Context;
 use clap::{Parser, Subcommand};
 
+use narrows::interaction::squat::Formula;
 use narrows::manoeuvre::report::Report;
 use narrows::manoeuvre::{self, Kind, Orders, Setup, Sources};
 use narrows::record::csv::{write_atomic, write_track};
@@ -86,6 +87,9 @@ struct ManoeuvreArgs {
     /// Which Kijima shallow-water factors apply.
     #[arg(long, value_enum, default_value_t = FactorSet::Full)]
     shallow_factors: FactorSet,
+    /// The squat formula for the effective draught.
+    #[arg(long, value_enum, default_value_t = Formula::Barrass2004)]
+    squat: Formula,
     /// Stopping: the astern rpm order (default: minus the design rpm).
     #[arg(long, allow_negative_numbers = true)]
     astern_rpm: Option<f64>,
@@ -195,6 +199,7 @@ fn manoeuvre_cmd(a: ManoeuvreArgs) -> anyhow::Result<()> {
         options: ModelOptions {
             validity: a.validity,
             shallow_factors: a.shallow_factors,
+            squat: a.squat,
         },
         label: None,
         ship,

@@ -9,6 +9,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::interaction::squat::Formula;
+
 /// What a model does with inputs outside its fitted box.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "snake_case")]
@@ -52,33 +54,72 @@ pub enum Model {
     KijimaShallowWater,
     /// Rotteveel (2013) shallow-water surge resistance factor (formulas.md section 9).
     ShallowSurgeResistance,
-    /// Barrass open-water squat (formulas.md section 10.1).
-    BarrassSquat,
+    /// A squat formula (formulas.md section 10).
+    Squat(Formula),
     /// MMG propeller outside its first-quadrant open-water curve.
     MmgPropellerQuadrant,
     /// A perturbation-form polynomial hull (Fossen's Mariner) far from its reference speed.
     PerturbationSpeed,
+    /// Norrbin (1985) bank force (formulas.md section 11).
+    NorrbinBank,
+    /// Varyani et al. (2002) encounter (formulas.md section 12.1).
+    VaryaniEncounter,
+    /// Varyani et al. (2004) overtaking (formulas.md section 12.2).
+    VaryaniOvertaking,
 }
 
 impl Model {
-    pub const ALL: [Model; 5] = [
+    pub const ALL: [Model; 16] = [
         Model::KijimaShallowWater,
         Model::ShallowSurgeResistance,
-        Model::BarrassSquat,
+        Model::Squat(Formula::Barrass1979),
+        Model::Squat(Formula::BarrassDerrett),
+        Model::Squat(Formula::Barrass2004),
+        Model::Squat(Formula::TuckHooft),
+        Model::Squat(Formula::Icorels),
+        Model::Squat(Formula::Huuska),
+        Model::Squat(Formula::Romisch),
+        Model::Squat(Formula::Eryuzlu),
+        Model::Squat(Formula::Yoshimura),
         Model::MmgPropellerQuadrant,
         Model::PerturbationSpeed,
+        Model::NorrbinBank,
+        Model::VaryaniEncounter,
+        Model::VaryaniOvertaking,
     ];
     pub fn name(self) -> &'static str {
         match self {
             Model::KijimaShallowWater => "kijima_shallow_water",
             Model::ShallowSurgeResistance => "rotteveel_surge_resistance",
-            Model::BarrassSquat => "barrass_squat",
+            Model::Squat(f) => match f {
+                Formula::Barrass1979 => "squat_barrass_1979",
+                Formula::BarrassDerrett => "squat_barrass_derrett",
+                Formula::Barrass2004 => "squat_barrass_2004",
+                Formula::TuckHooft => "squat_tuck_hooft",
+                Formula::Icorels => "squat_icorels",
+                Formula::Huuska => "squat_huuska",
+                Formula::Romisch => "squat_romisch",
+                Formula::Eryuzlu => "squat_eryuzlu",
+                Formula::Yoshimura => "squat_yoshimura",
+            },
             Model::MmgPropellerQuadrant => "mmg_propeller_first_quadrant",
             Model::PerturbationSpeed => "polynomial_perturbation_speed",
+            Model::NorrbinBank => "norrbin_bank",
+            Model::VaryaniEncounter => "varyani_encounter",
+            Model::VaryaniOvertaking => "varyani_overtaking",
         }
     }
     fn slot(self) -> usize {
-        self as usize
+        match self {
+            Model::KijimaShallowWater => 0,
+            Model::ShallowSurgeResistance => 1,
+            Model::Squat(f) => 2 + f as usize,
+            Model::MmgPropellerQuadrant => 11,
+            Model::PerturbationSpeed => 12,
+            Model::NorrbinBank => 13,
+            Model::VaryaniEncounter => 14,
+            Model::VaryaniOvertaking => 15,
+        }
     }
 }
 
@@ -148,6 +189,13 @@ mod tests {
     use super::*;
 
     #[test]
+    fn every_model_has_its_own_slot() {
+        for (i, m) in Model::ALL.iter().enumerate() {
+            assert_eq!(m.slot(), i, "{}", m.name());
+        }
+    }
+
+    #[test]
     fn clamp_and_extrapolate() {
         let r = Range::new("h_over_t", 1.2, 2.0);
         assert_eq!(r.apply(1.1, ValidityPolicy::Clamp), 1.2);
@@ -159,9 +207,13 @@ mod tests {
     fn tally_counts_steps_and_time() {
         let mut t = ValidityTally::default();
         assert!(t.is_clean());
-        t.note(Model::BarrassSquat, &["h_over_t"], 0.1);
-        t.note(Model::BarrassSquat, &["speed", "h_over_t"], 0.1);
-        let e = t.get(Model::BarrassSquat);
+        t.note(Model::Squat(Formula::Barrass2004), &["h_over_t"], 0.1);
+        t.note(
+            Model::Squat(Formula::Barrass2004),
+            &["speed", "h_over_t"],
+            0.1,
+        );
+        let e = t.get(Model::Squat(Formula::Barrass2004));
         assert_eq!(e.steps, 2);
         assert!((e.time_s - 0.2).abs() < 1e-12);
         assert_eq!(e.first_input(), Some("h_over_t"));

@@ -27,7 +27,7 @@ fn deep_water_gives_factors_of_one() {
         v.sense(0.1);
         assert_eq!(v.sensed.factors, Factors::DEEP, "{name}");
         assert_eq!(v.sensed.surge_factor, 1.0);
-        assert_eq!(v.sensed.squat, 0.0);
+        assert_eq!(v.sensed.squat.max_m(), 0.0);
         let deep = ship.new_step_coefficients();
         let c = &v.coefficients;
         assert_eq!(

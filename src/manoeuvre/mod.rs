@@ -307,7 +307,7 @@ impl Sample {
             rudder_deg: deg(v.rudder),
             rudder_order_deg: deg(v.rudder_order),
             rpm: rps_to_rpm(v.rps),
-            squat_m: v.sensed.squat,
+            squat_m: v.sensed.squat.max_m(),
         }
     }
 }

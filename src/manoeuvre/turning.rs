@@ -55,7 +55,7 @@ pub fn run(setup: &Setup, rudder_deg: f64, src: &Sources) -> Result<Turning, Err
         let t0 = run.vessel.time;
         let b = run.step()?;
         let a = run.vessel.state;
-        max_squat = max_squat.max(run.vessel.sensed.squat);
+        max_squat = max_squat.max(run.vessel.sensed.squat.max_m());
         let (h0, h1) = (deg(b[2]) * side, deg(a[2]) * side);
         let dt = run.vessel.time - t0;
         if at90.is_none() && h1 >= 90.0 {

@@ -33,6 +33,7 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Checker, Error, InputError};
+use crate::interaction::Models;
 use crate::manoeuvre::report::Report;
 use crate::manoeuvre::{self, Kind, Orders, Setup, Sources};
 use crate::ship::shallow::kijima::FactorSet;
@@ -50,6 +51,8 @@ pub const DEFAULT_TEXT: &str =
 #[serde(deny_unknown_fields)]
 pub struct ScenarioFile {
     pub scenario: Settings,
+    #[serde(default)]
+    pub models: Models,
     #[serde(default, rename = "manoeuvre")]
     pub manoeuvres: Vec<ManoeuvreSpec>,
 }
@@ -247,6 +250,7 @@ impl Scenario {
                 options: ModelOptions {
                     validity: s.validity_policy,
                     shallow_factors: s.shallow_water_factors,
+                    squat: self.file.models.squat,
                 },
                 label: Some(format!("{} (case '{}')", ship.name, m.name)),
                 ship,

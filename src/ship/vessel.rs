@@ -1,8 +1,8 @@
 //! One vessel: a ship model, its state and actuators, and what it feels of the water.
 //!
 //! A step (design.md, "One step of the world", for one vessel):
-//! 1. sense: squat from the Barrass open-water term gives Teff = T + sinkage (eq 2.16); the
-//!    Kijima factors and the surge-resistance factor are evaluated from Teff and the local depth
+//! 1. sense: the selected squat formula, from the water's cross-section and the ships passing
+//!    in it, gives Teff = T + maximum squat (eq 2.16); the Kijima factors and the surge-resistance factor are evaluated from Teff and the local depth
 //!    and folded into the per-step coefficients. This happens once per step, not once per RK4
 //!    stage: the water a vessel sees does not change within 0.1 s.
 //! 2. actuators: the rudder (eq 2.11 corrected) and the engine order, explicit Euler.
@@ -10,8 +10,8 @@
 //!    external (interaction) forces held for the step.
 //! 4. check: NaN, runaway speed or yaw rate stop the vessel with an error naming it.
 //!
-//! Choice: the effective draught takes Barrass's maximum squat, Teff = T + delta_max (the
-//! conservative reading; the full squat family with mean sinkage and trim is a later issue).
+//! Choice: the effective draught takes the maximum of bow and stern squat, Teff = T + max(S_b,
+//! S_s) (the conservative reading: the deepest point of the hull sets the under-keel flow).
 
 use std::sync::Arc;
 
@@ -23,7 +23,7 @@ use super::polynomial::StepCoefficients;
 use super::shallow::{kijima, surge};
 use super::spec::VelocityForm;
 use crate::error::Divergence;
-use crate::interaction::squat::barrass;
+use crate::interaction::squat::{self, Formula, Section, Squat};
 use crate::validity::{Model, ValidityPolicy, ValidityTally};
 
 /// The model choices a vessel is run with.
@@ -33,6 +33,9 @@ pub struct ModelOptions {
     pub validity: ValidityPolicy,
     /// Which Kijima shallow-water factors apply (default full).
     pub shallow_factors: kijima::FactorSet,
+    /// The squat formula for Teff (default Barrass 2004).
+    #[serde(default)]
+    pub squat: Formula,
 }
 
 /// sin and cos of psi0 + d from those of psi0: the angle-addition formulas with a short Taylor
@@ -62,30 +65,48 @@ pub const SENSE_TOLERANCE_M: f64 = 1e-7;
 /// Below the 0.02 rad of [`sin_cos_near`]'s series, with room for the RK4 stages of a step.
 const HEADING_ANCHOR_RAD: f64 = 0.01;
 
-/// What `sense` remembers between steps: the depth-only part of the squat, and the effective
-/// draught and box flags of the last factor evaluation.
+/// What `sense` remembers between steps: the effective draught and box flags of the last
+/// factor evaluation.
 #[derive(Debug, Clone, Copy)]
 struct SenseMemo {
-    depth: f64,
-    squat_box: barrass::Output,
     teff: f64,
     kijima_out: kijima::Outside,
     surge_out: bool,
     /// (model, inputs outside, how many) for each model outside its box.
-    outside: [(Model, [&'static str; 2], usize); 3],
+    outside: [(Model, [&'static str; 2], usize); 2],
     outside_count: usize,
 }
 
 impl Default for SenseMemo {
     fn default() -> Self {
         Self {
-            depth: f64::NAN,
-            squat_box: barrass::open_water_box(0.7, 1.0, 1.0, f64::INFINITY),
             teff: f64::NAN,
             kijima_out: kijima::Outside::default(),
             surge_out: false,
-            outside: [(Model::BarrassSquat, [""; 2], 0); 3],
+            outside: [(Model::KijimaShallowWater, [""; 2], 0); 2],
             outside_count: 0,
+        }
+    }
+}
+
+/// What a vessel sees of the water around it: set by its world before each step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Water {
+    /// Local depth, m (infinite: deep water).
+    pub depth: f64,
+    /// The cross-section the vessel is in.
+    pub section: Section,
+    /// Midship section area of the other ships in the same cross-section, m^2.
+    pub other_ships_area_m2: f64,
+}
+
+impl Water {
+    /// Open water of a depth, m.
+    pub fn open(depth: f64) -> Water {
+        Water {
+            depth,
+            section: Section::Open,
+            other_ships_area_m2: 0.0,
         }
     }
 }
@@ -95,8 +116,11 @@ impl Default for SenseMemo {
 pub struct Sensed {
     /// Local depth, m (infinite: deep water).
     pub depth: f64,
-    /// Maximum squat, m.
-    pub squat: f64,
+    pub water: Water,
+    /// Sinkage and dynamic trim from the selected squat formula.
+    pub squat: Squat,
+    /// The squat formula's inputs outside its box.
+    pub squat_outside: squat::Outside,
     /// Effective draught T + squat, m.
     pub teff: f64,
     pub factors: kijima::Factors,
@@ -187,7 +211,9 @@ impl Vessel {
             time: 0.0,
             sensed: Sensed {
                 depth,
-                squat: 0.0,
+                water: Water::open(depth),
+                squat: Squat::ZERO,
+                squat_outside: squat::Outside::default(),
                 teff: ship.draught,
                 factors: kijima::Factors::DEEP,
                 surge_factor: 1.0,
@@ -214,24 +240,25 @@ impl Vessel {
     pub fn sense(&mut self, dt: f64) {
         let speed = self.speed();
         let s = &self.ship;
-        let depth = self.sensed.depth;
+        let water = self.sensed.water;
+        let depth = water.depth;
         let memo = &mut self.memo;
-        if depth.to_bits() != memo.depth.to_bits() {
-            memo.squat_box = barrass::open_water_box(s.block_coefficient, s.beam, s.draught, depth);
-            memo.depth = depth;
-            memo.teff = f64::NAN;
-        }
-        let squat = barrass::squat_at(
-            &memo.squat_box,
-            &barrass::Input {
+        let (sq, sq_out) = squat::evaluate(
+            self.options.squat,
+            &squat::Input {
                 speed_m_s: speed,
-                block_coefficient: s.block_coefficient,
+                lpp_m: s.lpp,
                 beam_m: s.beam,
                 draught_m: s.draught,
+                block_coefficient: s.block_coefficient,
+                volume_m3: s.displacement,
                 depth_m: depth,
+                section: water.section,
+                other_ships_area_m2: water.other_ships_area_m2,
             },
             self.options.validity,
         );
+        let squat = sq.max_m().max(0.0);
         let teff = s.draught + squat;
         // The factors move with Teff only; skip them when it has not moved (see SENSE_TOLERANCE_M).
         if memo.teff.is_nan() || (teff - memo.teff).abs() > SENSE_TOLERANCE_M {
@@ -265,7 +292,8 @@ impl Vessel {
         if dt > 0.0 {
             self.note_exceedances(dt);
         }
-        self.sensed.squat = squat;
+        self.sensed.squat = sq;
+        self.sensed.squat_outside = sq_out;
         self.sensed.teff = teff;
     }
 
@@ -283,6 +311,17 @@ impl Vessel {
         for (model, inputs, n) in &memo.outside[..memo.outside_count] {
             self.validity.note(*model, &inputs[..*n], dt);
         }
+        let out = self.sensed.squat_outside;
+        if !out.is_empty() {
+            let mut names = [""; 7];
+            let mut n = 0;
+            for name in out.names() {
+                names[n] = name;
+                n += 1;
+            }
+            self.validity
+                .note(Model::Squat(self.options.squat), &names[..n], dt);
+        }
     }
 
     /// Gather, once per evaluation of the memo, which models are outside their boxes on which
@@ -290,15 +329,8 @@ impl Vessel {
     fn collect_outside(&mut self) {
         let depth_finite = self.sensed.depth.is_finite();
         let m = &mut self.memo;
-        let (sq, kj) = (m.squat_box, m.kijima_out);
-        let checks: [(Model, [(bool, &'static str); 2]); 3] = [
-            (
-                Model::BarrassSquat,
-                [
-                    (sq.outside_depth, "h_over_t"),
-                    (sq.outside_cb, "block_coefficient"),
-                ],
-            ),
+        let kj = m.kijima_out;
+        let checks: [(Model, [(bool, &'static str); 2]); 2] = [
             (
                 Model::KijimaShallowWater,
                 [
@@ -338,9 +370,15 @@ impl Vessel {
         }
     }
 
-    /// Set the local depth, m (infinite: deep water); the next `sense` uses it.
+    /// Set the local depth in open water, m (infinite: deep water); the next `sense` uses it.
     pub fn set_depth(&mut self, depth: f64) {
-        self.sensed.depth = depth;
+        self.set_water(Water::open(depth));
+    }
+
+    /// Set the water around the vessel; the next `sense` uses it.
+    pub fn set_water(&mut self, water: Water) {
+        self.sensed.water = water;
+        self.sensed.depth = water.depth;
     }
 
     /// Forces at the current state, by source.

@@ -1,47 +1,45 @@
-//! Barrass squat, the 2004 simplified form (B3), formulas.md section 10.1 (thesis eqs 3.1-3.2,
-//! corrected: speed in KNOTS inside the formula, no 0.514 factor).
+//! Barrass squat, formulas.md section 10.1 (thesis eqs 3.1-3.2, corrected: speed in KNOTS inside
+//! the formula, no 0.514 factor; eq 3.1 as printed mixes B1's constant with B2's exponent).
 //!
-//!   delta_max = K Cb Vk^2 / 100,   K = 5.74 S^0.76 clipped to 1 <= K <= 2     [m]
+//!   (B1) Barrass 1979, PIANC:  delta_max = Cb S2^(2/3) Vk^2.08 / 30,   S2 = S / (1 - S)
+//!   (B2) Barrass & Derrett:    delta_max = Cb S^0.81 Vk^2.08 / 20
+//!   (B3) Barrass 2004:         delta_max = K Cb Vk^2 / 100,  K = 5.74 S^0.76 clipped to [1, 2]
 //!   open water: S = B T / (FB H),  FB = [7.7 + 20 (1 - Cb)^2] B  (width of influence)
 //!
-//! Source: Barrass (2004), Ship Design and Performance for Masters and Mates; PIANC (2014).
-//! Output: the maximum squat delta_max, m (at the bow for Cb > 0.7, the stern for Cb < 0.7).
-//! Validity box (formulas.md section 10.3 table): Cb 0.5-0.85 and, for the open-water form,
-//! H/T 1.1-1.4. Once K is clipped to 1 the formula has no depth dependence, so it would give the
-//! same squat at H/T = 100 as at 1.4, and none at all in deep water. Choice, under `Clamp`:
-//! deeper than the box, the squat is Barrass's at the box edge (H/T = 1.4) scaled by Tuck's
-//! (1966) depth dependence at the same speed, S ~ Fnh^2 / sqrt(1 - Fnh^2) (formulas.md 10.2),
-//! which falls like 1/H and reaches 0 in deep water ([`deep_side_scale`]). Under `Extrapolate`
-//! the formula is used as it stands. The use outside the box is counted either way.
+//! Source: Barrass (1979), Int. Shipbuilding Progress 26; Barrass & Derrett, Ship Stability for
+//! Masters and Mates; Barrass (2004), Ship Design and Performance for Masters and Mates; PIANC.
+//! Output: the maximum squat delta_max, m, at the bow for Cb > 0.7, the stern for Cb < 0.7, level
+//! at 0.7; split into sinkage and trim in Hooft's proportions with the trim share tapered over
+//! [`TRIM_TAPER_CB`] around Cb = 0.7 (a choice: Barrass gives only the end).
+//! Validity box (formulas.md section 10.3 table): Cb 0.5-0.85; H/T 1.1-1.4 for the open-water
+//! form; S 0.100-0.265 in a channel.
+//! B3 deeper than the open-water box: once K is clipped to 1 the formula has no depth
+//! dependence, so it would give the same squat at H/T = 100 as at 1.4. Choice, under `Clamp`:
+//! deeper than H/T = 1.4, the squat is Barrass's at the box edge scaled by Tuck's (1966) depth
+//! dependence at the same speed, S ~ Fnh^2 / sqrt(1 - Fnh^2) (formulas.md 10.2), which falls
+//! like 1/H and reaches 0 in deep water ([`deep_side_scale`]). Under `Extrapolate` the formula
+//! is used as it stands. B1 and B2 keep their own depth dependence through S.
 //! Speed through the water below zero (going astern) squats like ahead: Vk = |V|.
-//!
-//! The full squat family (B1, B2, Tuck/Hooft, ICORELS, ...) comes with `interaction::squat` in a
-//! later issue; this is the open-water term the vessel model needs for Teff = T + sinkage.
 
+use super::{BoxRange, Input, Quantity, Squat, blockage, range, split_max};
 use crate::units::{G, ms_to_kn};
-use crate::validity::{Range, ValidityPolicy};
+use crate::validity::ValidityPolicy;
 
-pub const CB_BOX: Range = Range::new("block_coefficient", 0.5, 0.85);
-pub const H_OVER_T_BOX: Range = Range::new("h_over_t", 1.1, 1.4);
-
-#[derive(Debug, Clone, Copy)]
-pub struct Input {
-    pub speed_m_s: f64,
-    pub block_coefficient: f64,
-    pub beam_m: f64,
-    pub draught_m: f64,
-    pub depth_m: f64,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Output {
-    /// Maximum squat, m.
-    pub max_squat_m: f64,
-    /// The blockage factor K after clipping.
-    pub k: f64,
-    pub outside_cb: bool,
-    pub outside_depth: bool,
-}
+/// Validity box of the open-water form.
+pub const BOX_OPEN: &[BoxRange] = &[
+    range(Quantity::BlockCoefficient, 0.5, 0.85),
+    range(Quantity::HOverT, 1.1, 1.4),
+];
+/// Validity box in a channel: the blockage range of Barrass's tests.
+pub const BOX_CHANNEL: &[BoxRange] = &[
+    range(Quantity::BlockCoefficient, 0.5, 0.85),
+    range(Quantity::Blockage, 0.100, 0.265),
+];
+/// The upper edge of the open-water depth box, H/T.
+pub const H_OVER_T_MAX: f64 = 1.4;
+/// Choice: the trim share goes linearly from stern-down to bow-down over Cb 0.70 -/+ this, so
+/// the squat's location does not jump at Barrass's level-sinkage Cb = 0.70.
+pub const TRIM_TAPER_CB: f64 = 0.05;
 
 /// Barrass's width of influence in open water, FB = [7.7 + 20 (1 - Cb)^2] B, m.
 pub fn width_of_influence_m(block_coefficient: f64, beam_m: f64) -> f64 {
@@ -53,27 +51,41 @@ pub fn k_factor(blockage: f64) -> f64 {
     (5.74 * blockage.powf(0.76)).clamp(1.0, 2.0)
 }
 
-/// B3 with a given blockage S.
+/// B3 with a given blockage S: (delta_max m, K).
 pub fn b3(block_coefficient: f64, blockage: f64, speed_m_s: f64) -> (f64, f64) {
     let k = k_factor(blockage);
-    (squat_m(k, block_coefficient, speed_m_s, 0.0), k)
+    let vk = ms_to_kn(speed_m_s.abs());
+    (k * block_coefficient * vk * vk * 0.01, k)
 }
 
-/// Open-water squat: the blockage comes from the width of influence. Deep water: no squat.
-pub fn open_water(i: &Input, policy: ValidityPolicy) -> Output {
-    let mut o = open_water_box(i.block_coefficient, i.beam_m, i.draught_m, i.depth_m);
-    o.max_squat_m = squat_at(&o, i, policy);
-    o
+/// Where Barrass puts the maximum: +1 bow, -1 stern, tapered around Cb = 0.70.
+pub fn bow_share(block_coefficient: f64) -> f64 {
+    ((block_coefficient - 0.70) / TRIM_TAPER_CB).clamp(-1.0, 1.0)
 }
 
-/// The squat for a speed, given the depth-only part `b` from [`open_water_box`].
-#[inline]
-pub fn squat_at(b: &Output, i: &Input, policy: ValidityPolicy) -> f64 {
-    let z = squat_m(b.k, i.block_coefficient, i.speed_m_s, i.depth_m);
-    match policy {
-        ValidityPolicy::Clamp => z * deep_side_scale(i.speed_m_s, i.depth_m, i.draught_m),
-        ValidityPolicy::Extrapolate => z,
+/// (B1) Barrass 1979, PIANC form.
+pub fn b1(i: &Input) -> Squat {
+    let s = blockage(i, true);
+    let vk = ms_to_kn(i.speed_m_s.abs());
+    let z = i.block_coefficient * (s / (1.0 - s)).powf(2.0 / 3.0) * vk.powf(2.08) / 30.0;
+    split_max(z, bow_share(i.block_coefficient))
+}
+
+/// (B2) Barrass & Derrett.
+pub fn b2(i: &Input) -> Squat {
+    let s = blockage(i, true);
+    let vk = ms_to_kn(i.speed_m_s.abs());
+    let z = i.block_coefficient * s.powf(0.81) * vk.powf(2.08) / 20.0;
+    split_max(z, bow_share(i.block_coefficient))
+}
+
+/// (B3) Barrass 2004, with the deep-side scaling under clamp.
+pub fn b3_squat(i: &Input, policy: ValidityPolicy) -> Squat {
+    let (mut z, _) = b3(i.block_coefficient, blockage(i, true), i.speed_m_s);
+    if policy == ValidityPolicy::Clamp {
+        z *= deep_side_scale(i.speed_m_s, i.depth_m, i.draught_m);
     }
+    split_max(z, bow_share(i.block_coefficient))
 }
 
 /// Tuck's depth dependence of sinkage, S(H) / S(H_box) at the same speed, for water deeper than
@@ -81,7 +93,7 @@ pub fn squat_at(b: &Output, i: &Input, policy: ValidityPolicy) -> f64 {
 /// the flow at the box edge would be supercritical, the leading order H_box/H.
 #[inline]
 pub fn deep_side_scale(speed_m_s: f64, depth_m: f64, draught_m: f64) -> f64 {
-    let edge = H_OVER_T_BOX.hi * draught_m;
+    let edge = H_OVER_T_MAX * draught_m;
     if depth_m <= edge {
         return 1.0;
     }
@@ -99,65 +111,46 @@ pub fn deep_side_scale(speed_m_s: f64, depth_m: f64, draught_m: f64) -> f64 {
     }
 }
 
-/// The speed-independent part of [`open_water`]: K and the box flags, which depend on the
-/// depth only (a vessel evaluates them when its depth changes). `max_squat_m` is left 0.
-pub fn open_water_box(block_coefficient: f64, beam_m: f64, draught_m: f64, depth_m: f64) -> Output {
-    if !depth_m.is_finite() {
-        return Output {
-            max_squat_m: 0.0,
-            k: 1.0,
-            outside_cb: false,
-            outside_depth: false,
-        };
-    }
-    let s = open_water_blockage(block_coefficient, beam_m, draught_m, depth_m);
-    Output {
-        max_squat_m: 0.0,
-        k: k_factor(s),
-        outside_cb: !CB_BOX.contains(block_coefficient),
-        outside_depth: !H_OVER_T_BOX.contains(depth_m / draught_m),
-    }
-}
-
-/// delta_max = K Cb Vk^2 / 100 for a known K; zero in deep water.
-#[inline]
-pub fn squat_m(k: f64, block_coefficient: f64, speed_m_s: f64, depth_m: f64) -> f64 {
-    if !depth_m.is_finite() {
-        return 0.0;
-    }
-    let vk = ms_to_kn(speed_m_s.abs());
-    k * block_coefficient * vk * vk * 0.01
-}
-
-/// S = B T / (FB H).
-pub fn open_water_blockage(
-    block_coefficient: f64,
-    beam_m: f64,
-    draught_m: f64,
-    depth_m: f64,
-) -> f64 {
-    beam_m * draught_m / (width_of_influence_m(block_coefficient, beam_m) * depth_m)
-}
-
 #[cfg(test)]
 mod tests {
+    use super::super::tests::thesis_ship;
+    use super::super::{Formula, Section, evaluate, outside};
     use super::*;
     use crate::units::kn_to_ms;
 
-    /// formulas.md section 14.7, B3 column of the Barrass table.
+    /// A hull with a given Cb and blockage S in a channel narrower than the width of influence
+    /// (deep enough that FB H is above the channel's area).
+    fn in_channel(cb: f64, s: f64, vk: f64) -> Input {
+        let mut i = thesis_ship(kn_to_ms(vk));
+        i.block_coefficient = cb;
+        i.depth_m = 100.0;
+        i.section = Section::Channel {
+            area_m2: i.beam_m * i.draught_m / s,
+            top_width_m: 1.0,
+        };
+        i
+    }
+
+    /// formulas.md section 14.7, the Barrass table: B1, B2 and B3 (with K).
     #[test]
-    fn b3_table_14_7() {
-        for (cb, s, vk, want, kw) in [
-            (0.70, 0.100, 8.0, 0.448, 1.00),
-            (0.70, 0.265, 8.0, 0.896, 2.00),
-            (0.70, 0.200, 10.0, 1.182, 1.689),
-            (0.85, 0.100, 10.0, 0.850, 1.00),
-            (0.85, 0.250, 10.0, 1.700, 2.00),
-            (0.80, 0.150, 12.0, 1.564, 1.358),
+    fn barrass_table_14_7() {
+        for (cb, s, vk, w1, w2, w3, kw) in [
+            (0.70, 0.100, 8.0, 0.408, 0.410, 0.448, 1.00),
+            (0.70, 0.265, 8.0, 0.893, 0.902, 0.896, 2.00),
+            (0.70, 0.200, 10.0, 1.113, 1.143, 1.182, 1.689),
+            (0.85, 0.100, 10.0, 0.787, 0.791, 0.850, 1.00),
+            (0.85, 0.250, 10.0, 1.638, 1.662, 1.700, 2.00),
+            (0.80, 0.150, 12.0, 1.474, 1.511, 1.564, 1.358),
         ] {
+            let i = in_channel(cb, s, vk);
+            let got = [b1(&i).max_m(), b2(&i).max_m()];
+            assert!((got[0] - w1).abs() < 1.5e-3, "B1 {cb} {s} {vk}: {}", got[0]);
+            assert!((got[1] - w2).abs() < 1.5e-3, "B2 {cb} {s} {vk}: {}", got[1]);
             let (z, k) = b3(cb, s, kn_to_ms(vk));
-            assert!((z - want).abs() < 1.5e-3, "{cb} {s} {vk}: {z} vs {want}");
+            assert!((z - w3).abs() < 1.5e-3, "B3 {cb} {s} {vk}: {z} vs {w3}");
             assert!((k - kw).abs() < 1.5e-3, "K {k} vs {kw}");
+            let z3 = b3_squat(&i, ValidityPolicy::Extrapolate).max_m();
+            assert!((z3 - w3).abs() < 1.5e-3);
         }
     }
 
@@ -167,32 +160,46 @@ mod tests {
         for (cb, want) in [(0.6, 10.90), (0.7, 9.50), (0.8, 8.50), (0.85, 8.15)] {
             assert!((width_of_influence_m(cb, 1.0) - want).abs() < 6e-3);
         }
-        let s = open_water_blockage(0.7, 26.0, 8.7, 10.44);
-        assert!((s - 0.0877).abs() < 1e-4, "{s}");
-        for (vk, want) in [(4.0, 0.112), (8.0, 0.448), (10.0, 0.700), (12.0, 1.008)] {
-            let o = open_water(
-                &Input {
-                    speed_m_s: kn_to_ms(vk),
-                    block_coefficient: 0.7,
-                    beam_m: 26.0,
-                    draught_m: 8.7,
-                    depth_m: 10.44,
-                },
-                ValidityPolicy::Clamp,
-            );
-            assert!((o.max_squat_m - want).abs() < 1.5e-3, "{vk} kn");
-            assert_eq!(o.k, 1.0);
+        for (vk, w2, w1, w3) in [
+            (4.0, 0.087, 0.088, 0.112),
+            (8.0, 0.368, 0.370, 0.448),
+            (10.0, 0.586, 0.589, 0.700),
+            (12.0, 0.856, 0.860, 1.008),
+        ] {
+            let i = thesis_ship(kn_to_ms(vk));
+            for (f, want) in [
+                (Formula::Barrass1979, w1),
+                (Formula::BarrassDerrett, w2),
+                (Formula::Barrass2004, w3),
+            ] {
+                let z = evaluate(f, &i, ValidityPolicy::Clamp).0.max_m();
+                assert!((z - want).abs() < 1.5e-3, "{} {vk} kn: {z}", f.name());
+            }
         }
     }
 
     /// The seed's eq 3.1 (0.514 V inside) gives 0.075 m for the first row instead of 0.41 m:
-    /// speed must enter in knots.
+    /// speed must enter in knots, with B1's or B2's own constant and exponent.
     #[test]
     fn seed_eq_3_1_units_are_wrong() {
         let seed = 0.7 / 30.0 * (0.1f64 / 0.9).powf(0.81) * (0.514f64 * 8.0).powf(2.08);
         assert!((seed - 0.075).abs() < 2e-3, "{seed}");
-        let (z, _) = b3(0.7, 0.1, kn_to_ms(8.0));
-        assert!(z > 5.0 * seed);
+        let right = b1(&in_channel(0.7, 0.1, 8.0)).max_m();
+        assert!((right - 0.41).abs() < 5e-3, "{right}");
+        assert!(right > 5.0 * seed);
+    }
+
+    /// Barrass's location rule: bow for Cb > 0.7, stern for Cb < 0.7, level at 0.7.
+    #[test]
+    fn maximum_at_the_bow_for_full_forms() {
+        let at = |cb: f64| b3_squat(&in_channel(cb, 0.2, 10.0), ValidityPolicy::Extrapolate);
+        let full = at(0.80);
+        assert!(full.trim_m < 0.0 && (full.bow_m() - full.max_m()).abs() < 1e-12);
+        let fine = at(0.60);
+        assert!(fine.trim_m > 0.0 && (fine.stern_m() - fine.max_m()).abs() < 1e-12);
+        let level = at(0.70);
+        assert!(level.trim_m.abs() < 1e-12);
+        assert!((level.sinkage_m - level.max_m()).abs() < 1e-12);
     }
 
     /// Deeper than the box the squat falls with depth and tends to 0 (clamp), continuously at
@@ -200,17 +207,12 @@ mod tests {
     #[test]
     fn squat_falls_off_beyond_the_box() {
         let sq = |ht: f64, p: ValidityPolicy| {
-            open_water(
-                &Input {
-                    speed_m_s: 7.7,
-                    block_coefficient: 0.584,
-                    beam_m: 23.17,
-                    draught_m: 7.64,
-                    depth_m: 7.64 * ht,
-                },
-                p,
-            )
-            .max_squat_m
+            let mut i = thesis_ship(7.7);
+            i.block_coefficient = 0.584;
+            i.beam_m = 23.17;
+            i.draught_m = 7.64;
+            i.depth_m = 7.64 * ht;
+            b3_squat(&i, p).max_m()
         };
         let edge = sq(1.4, ValidityPolicy::Clamp);
         assert_eq!(edge, sq(1.4, ValidityPolicy::Extrapolate));
@@ -228,17 +230,17 @@ mod tests {
     }
 
     #[test]
-    fn zero_speed_and_deep_water_give_no_squat() {
-        let mut i = Input {
-            speed_m_s: 0.0,
-            block_coefficient: 0.7,
-            beam_m: 26.0,
-            draught_m: 8.7,
-            depth_m: 10.44,
-        };
-        assert_eq!(open_water(&i, ValidityPolicy::Clamp).max_squat_m, 0.0);
-        i.speed_m_s = 5.0;
-        i.depth_m = f64::INFINITY;
-        assert_eq!(open_water(&i, ValidityPolicy::Clamp).max_squat_m, 0.0);
+    fn box_flags() {
+        let mut i = thesis_ship(3.0);
+        assert!(outside(Formula::Barrass2004, &i).is_empty());
+        i.depth_m = 8.7 * 2.0;
+        let o = outside(Formula::Barrass2004, &i);
+        assert_eq!(o.names().collect::<Vec<_>>(), ["h_over_t"]);
+        let c = in_channel(0.9, 0.05, 8.0);
+        let o = outside(Formula::BarrassDerrett, &c);
+        assert_eq!(
+            o.names().collect::<Vec<_>>(),
+            ["block_coefficient", "blockage"]
+        );
     }
 }
