@@ -7,6 +7,7 @@
 //! [`scenario`] (scenario files), [`record`] (tabular outputs).
 
 pub mod error;
+pub mod helm;
 pub mod interaction;
 pub mod manoeuvre;
 pub mod record;
@@ -14,5 +15,7 @@ pub mod scenario;
 pub mod ship;
 pub mod units;
 pub mod validity;
+pub mod water;
+pub mod world;
 
 pub use error::{Error, InputError, Result};

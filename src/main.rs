@@ -1,6 +1,8 @@
 //! The `narrows` command line: a thin layer that parses flags, calls the library and prints.
 //! Exit codes: 0 success, 1 a run failed (for example a vessel diverged), 2 bad input.
 
+mod cmd;
+
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -8,10 +10,8 @@ use anyhow::Context;
 use clap::{Parser, Subcommand};
 
 use narrows::interaction::squat::Formula;
-use narrows::manoeuvre::report::Report;
 use narrows::manoeuvre::{self, Kind, Orders, Setup, Sources};
 use narrows::record::csv::{write_atomic, write_track};
-use narrows::scenario::Scenario;
 use narrows::ship::shallow::kijima::FactorSet;
 use narrows::ship::{Integrator, ModelOptions, library};
 use narrows::units::{kn_to_ms, ms_to_kn, rps_to_rpm};
@@ -44,13 +44,21 @@ enum Command {
     /// Run a scenario file; with no argument, the bundled default (thesis Fig 4.3).
     Run {
         scenario: Option<PathBuf>,
-        /// Directory for the tracks (default: out/<scenario name>).
+        /// Directory for the time series, figures and summary (default: out/<scenario name>).
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
         /// Print the results as JSON instead of tables.
         #[arg(long)]
         json: bool,
+        /// Skip the figures.
+        #[arg(long)]
+        no_figures: bool,
     },
+    /// Squat of a ship by every formula (or one), with its validity flags.
+    Squat(cmd::models::SquatArgs),
+    /// The interaction models alone.
+    #[command(subcommand)]
+    Interaction(cmd::models::InteractionCmd),
 }
 
 #[derive(clap::Args)]
@@ -123,7 +131,13 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             scenario,
             out,
             json,
-        } => run_scenario(scenario, out, json),
+            no_figures,
+        } => cmd::run::run_scenario(scenario, out, json, !no_figures),
+        Command::Squat(a) => cmd::models::squat_cmd(a),
+        Command::Interaction(cmd::models::InteractionCmd::Varyani(a)) => {
+            cmd::models::varyani_cmd(a)
+        }
+        Command::Interaction(cmd::models::InteractionCmd::Bank(a)) => cmd::models::bank_cmd(a),
     }
 }
 
@@ -220,59 +234,6 @@ fn manoeuvre_cmd(a: ManoeuvreArgs) -> anyhow::Result<()> {
         print!("{}", report.table());
         if let Some(p) = &a.track {
             println!("track: {}", p.display());
-        }
-    }
-    Ok(())
-}
-
-fn run_scenario(path: Option<PathBuf>, out: Option<PathBuf>, json: bool) -> anyhow::Result<()> {
-    let scenario = match &path {
-        Some(p) => Scenario::load(p)?,
-        None => Scenario::default_bundled(),
-    };
-    let name = scenario.file.scenario.name.clone();
-    let dir = out.unwrap_or_else(|| PathBuf::from("out").join(&name));
-    let results = scenario.run()?;
-    let mut summary = Vec::with_capacity(results.len());
-    for (case, report) in &results {
-        let p = dir.join(format!("{case}.csv"));
-        write_track(&p, report.track())?;
-        summary.push(serde_json::json!({ "case": case, "track_csv": p.display().to_string(), "result": report.to_json() }));
-    }
-    if json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(
-                &serde_json::json!({ "scenario": name, "cases": summary })
-            )?
-        );
-        return Ok(());
-    }
-    println!("scenario {name}: {}\n", scenario.file.scenario.description);
-    for (case, report) in &results {
-        println!("== {case}");
-        print!("{}", report.table());
-        println!("track: {}\n", dir.join(format!("{case}.csv")).display());
-    }
-    // Side-by-side tactical diameters when the scenario compares turning circles.
-    let turns: Vec<_> = results
-        .iter()
-        .filter_map(|(c, r)| match r {
-            Report::Turning(t) => Some((c, t)),
-            _ => None,
-        })
-        .collect();
-    if turns.len() >= 2 {
-        let base = turns[0].1.tactical_diameter_m;
-        println!("tactical diameter relative to '{}':", turns[0].0);
-        for (c, t) in &turns {
-            println!(
-                "  {:<24} {:>9.1} m  {:>6.2} L  ratio {:.3}",
-                c,
-                t.tactical_diameter_m,
-                t.tactical_diameter_l,
-                t.tactical_diameter_m / base
-            );
         }
     }
     Ok(())

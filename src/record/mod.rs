@@ -2,3 +2,5 @@
 //! interrupted or failed run leaves nothing half-written.
 
 pub mod csv;
+pub mod figures;
+pub mod series;

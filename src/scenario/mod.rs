@@ -28,7 +28,12 @@
 //! h_over_t = 1.2
 //! ```
 
+pub mod plots;
+pub mod run;
+pub mod vessels;
+
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
@@ -37,15 +42,16 @@ use crate::interaction::Models;
 use crate::manoeuvre::report::Report;
 use crate::manoeuvre::{self, Kind, Orders, Setup, Sources};
 use crate::ship::shallow::kijima::FactorSet;
-use crate::ship::{Integrator, ModelOptions, library};
+use crate::ship::{Integrator, ModelOptions, Ship, library};
+
 use crate::units::kn_to_ms;
 use crate::validity::ValidityPolicy;
+pub use vessels::{ChannelSpec, OutputSpec, VariantSpec, VesselSpec, WaterSpec};
 
 /// The bundled default scenario: thesis Fig 4.3, the 20 deg turning circle of the thesis ship
 /// in deep water and at H/T = 1.2.
-pub const DEFAULT_NAME: &str = "fairways/thesis-channel/scenarios/fig-4-3-turning.toml";
-pub const DEFAULT_TEXT: &str =
-    include_str!("../../fairways/thesis-channel/scenarios/fig-4-3-turning.toml");
+pub const DEFAULT_NAME: &str = "fairways/thesis-channel/turning.toml";
+pub const DEFAULT_TEXT: &str = include_str!("../../fairways/thesis-channel/turning.toml");
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -55,6 +61,14 @@ pub struct ScenarioFile {
     pub models: Models,
     #[serde(default, rename = "manoeuvre")]
     pub manoeuvres: Vec<ManoeuvreSpec>,
+    #[serde(default)]
+    pub water: WaterSpec,
+    #[serde(default, rename = "vessel")]
+    pub vessels: Vec<VesselSpec>,
+    #[serde(default, rename = "variant")]
+    pub variants: Vec<VariantSpec>,
+    #[serde(default)]
+    pub output: OutputSpec,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -71,6 +85,9 @@ pub struct Settings {
     pub validity_policy: ValidityPolicy,
     #[serde(default)]
     pub shallow_water_factors: FactorSet,
+    /// Simulated time of a vessel scenario, s.
+    #[serde(default)]
+    pub duration_s: Option<f64>,
 }
 
 fn default_dt() -> f64 {
@@ -137,13 +154,24 @@ impl Scenario {
         })?;
         let c = Checker { source };
         c.within("scenario.dt_s", file.scenario.dt_s, 1e-4, 5.0)?;
-        if file.manoeuvres.is_empty() {
-            return Err(InputError::new(
-                source,
-                "manoeuvre",
-                "the scenario has nothing to run",
-                "add at least one [[manoeuvre]] table",
-            ));
+        match (file.manoeuvres.is_empty(), file.vessels.is_empty()) {
+            (true, true) => {
+                return Err(InputError::new(
+                    source,
+                    "manoeuvre",
+                    "the scenario has nothing to run",
+                    "add [[manoeuvre]] tables (standard manoeuvres) or [[vessel]] tables (a run of vessels)",
+                ));
+            }
+            (false, false) => {
+                return Err(InputError::new(
+                    source,
+                    "vessel",
+                    "the scenario has both [[manoeuvre]] and [[vessel]] tables",
+                    "put standard manoeuvres and vessel runs in separate scenario files",
+                ));
+            }
+            _ => {}
         }
         check_name(source, "scenario.name", &file.scenario.name)?;
         for (i, m) in file.manoeuvres.iter().enumerate() {
@@ -187,10 +215,38 @@ impl Scenario {
                 ));
             }
         }
-        Ok(Self {
+        let scenario = Self {
             file,
             source: source.to_string(),
             base_dir: base_dir.to_path_buf(),
+        };
+        if !scenario.file.vessels.is_empty() {
+            scenario.check_vessels()?;
+        }
+        Ok(scenario)
+    }
+
+    /// Load a ship by bundled name or by a path relative to the scenario file; an unknown
+    /// name is reported against the scenario's `field`.
+    pub fn load_ship(&self, name: &str, field: &str) -> Result<Arc<Ship>, InputError> {
+        let ship_ref = if library::bundled_text(name).is_some() {
+            name.to_string()
+        } else {
+            self.base_dir.join(name).display().to_string()
+        };
+        library::load(&ship_ref).map_err(|e| {
+            // A name that is neither bundled nor a file is the scenario's error; a bad ship file
+            // keeps its own file and field.
+            if e.source == ship_ref && e.field.is_empty() {
+                InputError::new(
+                    &self.source,
+                    field,
+                    format!("'{name}' {}", e.problem.trim_start_matches("is ")),
+                    "give a bundled name (`narrows ships` lists them) or a ship file path relative to the scenario",
+                )
+            } else {
+                e
+            }
         })
     }
 
@@ -218,25 +274,7 @@ impl Scenario {
         let s = &self.file.scenario;
         let mut out = Vec::with_capacity(self.file.manoeuvres.len());
         for (i, m) in self.file.manoeuvres.iter().enumerate() {
-            let ship_ref = if library::bundled_text(&m.ship).is_some() {
-                m.ship.clone()
-            } else {
-                self.base_dir.join(&m.ship).display().to_string()
-            };
-            let ship = library::load(&ship_ref).map_err(|e| {
-                // A ship file that cannot be read is this scenario's field; a bad ship file
-                // keeps its own file and field.
-                if e.source == ship_ref && e.field.is_empty() {
-                    InputError::new(
-                        &self.source,
-                        format!("manoeuvre[{i}].ship"),
-                        format!("'{}' {}", m.ship, e.problem.trim_start_matches("is ")),
-                        "give a bundled name (`narrows ships` lists them) or a ship file path relative to the scenario",
-                    )
-                } else {
-                    e
-                }
-            })?;
+            let ship = self.load_ship(&m.ship, &format!("manoeuvre[{i}].ship"))?;
             let depth = match (m.depth_m, m.h_over_t) {
                 (Some(h), _) => h,
                 (None, Some(r)) => r * ship.draught,

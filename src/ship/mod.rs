@@ -20,4 +20,4 @@ pub mod vessel;
 pub use integrator::Integrator;
 pub use model::{Forces, Ship};
 pub use spec::ShipFile;
-pub use vessel::{ModelOptions, Vessel};
+pub use vessel::{ModelOptions, Vessel, Water};

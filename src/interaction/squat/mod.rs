@@ -213,10 +213,11 @@ pub const HOOFT_TRIM_SHARE: f64 = 0.5 / 1.96;
 /// Split a maximum squat into sinkage and trim in Hooft's proportions. `bow_share` is +1 for
 /// the maximum at the bow (trim by the head), -1 at the stern, and in between for a taper.
 pub fn split_max(max_m: f64, bow_share: f64) -> Squat {
-    let half_trim = HOOFT_TRIM_SHARE * bow_share.abs() * max_m;
+    let half_trim = HOOFT_TRIM_SHARE * bow_share * max_m;
     Squat {
-        sinkage_m: max_m - half_trim,
-        trim_m: -2.0 * half_trim * bow_share.signum(),
+        sinkage_m: max_m - half_trim.abs(),
+        // By the head (T_fwd deeper) for a positive share: T_aft - T_fwd < 0.
+        trim_m: -2.0 * half_trim + 0.0,
     }
 }
 

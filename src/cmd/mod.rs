@@ -1,0 +1,4 @@
+//! The subcommands of the binary, each a thin layer over the library.
+
+pub mod models;
+pub mod run;

@@ -1,0 +1,152 @@
+//! `narrows run`: a scenario file (manoeuvres, or vessels), its tables, figures and summary.
+
+use std::path::{Path, PathBuf};
+
+use narrows::manoeuvre::report::Report;
+use narrows::record::csv::{write_atomic, write_track};
+use narrows::record::figures::{Figure, render};
+use narrows::scenario::run::{summary, summary_text};
+use narrows::scenario::{Scenario, plots};
+
+pub fn run_scenario(
+    path: Option<PathBuf>,
+    out: Option<PathBuf>,
+    json: bool,
+    figures: bool,
+) -> anyhow::Result<()> {
+    let scenario = match &path {
+        Some(p) => Scenario::load(p)?,
+        None => Scenario::default_bundled(),
+    };
+    let name = scenario.file.scenario.name.clone();
+    let dir = out.unwrap_or_else(|| PathBuf::from("out").join(&name));
+    for w in scenario.warnings() {
+        eprintln!("warning: {w}");
+    }
+    if scenario.file.vessels.is_empty() {
+        manoeuvres(&scenario, &dir, json, figures)
+    } else {
+        vessels(
+            &scenario,
+            &dir,
+            json,
+            figures && scenario.file.output.figures,
+        )
+    }
+}
+
+fn draw_all(figs: &[Figure], dir: &Path) -> anyhow::Result<Vec<String>> {
+    let fig_dir = dir.join("figures");
+    let mut paths = Vec::new();
+    for f in figs {
+        for p in render(f, &fig_dir)? {
+            paths.push(p.display().to_string());
+        }
+    }
+    Ok(paths)
+}
+
+fn vessels(scenario: &Scenario, dir: &Path, json: bool, figures: bool) -> anyhow::Result<()> {
+    let name = &scenario.file.scenario.name;
+    let runs = scenario.run_vessels()?;
+    let mut csvs = Vec::new();
+    for run in &runs {
+        for s in &run.series {
+            let p = dir.join(format!("{}{}.csv", run.prefix(), s.vessel));
+            write_atomic(&p, s.csv().as_bytes())?;
+            csvs.push(p.display().to_string());
+        }
+    }
+    let figs = if figures {
+        draw_all(&plots::vessel_figures(name, &runs), dir)?
+    } else {
+        Vec::new()
+    };
+    let all = serde_json::json!({
+        "scenario": name,
+        "description": scenario.file.scenario.description,
+        "warnings": scenario.warnings(),
+        "runs": runs.iter().map(summary).collect::<Vec<_>>(),
+        "csv": csvs,
+        "figures": figs,
+    });
+    let summary_path = dir.join("summary.json");
+    write_atomic(
+        &summary_path,
+        serde_json::to_string_pretty(&all)?.as_bytes(),
+    )?;
+    if json {
+        println!("{}", serde_json::to_string_pretty(&all)?);
+        return Ok(());
+    }
+    println!("scenario {name}: {}\n", scenario.file.scenario.description);
+    for run in &runs {
+        print!("{}", summary_text(run));
+    }
+    println!("\ntime series: {}", csvs.join(", "));
+    if !figs.is_empty() {
+        println!("figures: {}", dir.join("figures").display());
+    }
+    println!("summary: {}", summary_path.display());
+    Ok(())
+}
+
+fn manoeuvres(scenario: &Scenario, dir: &Path, json: bool, figures: bool) -> anyhow::Result<()> {
+    let name = &scenario.file.scenario.name;
+    let results = scenario.run()?;
+    let mut summary = Vec::with_capacity(results.len());
+    for (case, report) in &results {
+        let p = dir.join(format!("{case}.csv"));
+        write_track(&p, report.track())?;
+        summary.push(serde_json::json!({ "case": case, "track_csv": p.display().to_string(), "result": report.to_json() }));
+    }
+    let figs = if figures {
+        let cases: Vec<_> = results
+            .iter()
+            .map(|(c, r)| (c.clone(), r.track()))
+            .collect();
+        draw_all(&plots::manoeuvre_figures(name, &cases), dir)?
+    } else {
+        Vec::new()
+    };
+    if json {
+        println!(
+            "{}",
+            serde_json::to_string_pretty(
+                &serde_json::json!({ "scenario": name, "cases": summary, "figures": figs })
+            )?
+        );
+        return Ok(());
+    }
+    println!("scenario {name}: {}\n", scenario.file.scenario.description);
+    for (case, report) in &results {
+        println!("== {case}");
+        print!("{}", report.table());
+        println!("track: {}\n", dir.join(format!("{case}.csv")).display());
+    }
+    // Side-by-side tactical diameters when the scenario compares turning circles.
+    let turns: Vec<_> = results
+        .iter()
+        .filter_map(|(c, r)| match r {
+            Report::Turning(t) => Some((c, t)),
+            _ => None,
+        })
+        .collect();
+    if turns.len() >= 2 {
+        let base = turns[0].1.tactical_diameter_m;
+        println!("tactical diameter relative to '{}':", turns[0].0);
+        for (c, t) in &turns {
+            println!(
+                "  {:<24} {:>9.1} m  {:>6.2} L  ratio {:.3}",
+                c,
+                t.tactical_diameter_m,
+                t.tactical_diameter_l,
+                t.tactical_diameter_m / base
+            );
+        }
+    }
+    if !figs.is_empty() {
+        println!("figures: {}", dir.join("figures").display());
+    }
+    Ok(())
+}

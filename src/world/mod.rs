@@ -1,0 +1,359 @@
+//! Many vessels in one waterway: the step pipeline (design.md, "One step of the world").
+//!
+//! [`World::step`] runs named stages over the vessels, each a function of its own:
+//! 1. [`World::sense`]: each vessel's local water (depth, banks, cross-section);
+//! 2. [`World::pairs`]: every pair in range: the ship-to-ship model for both ships, and the
+//!    blockage each adds to the other's cross-section (thesis section 3);
+//! 3. [`World::per_vessel`]: squat, Teff and the shallow-water factors (the vessel's own
+//!    `sense`), and the bank force from each bank;
+//! 4. [`World::helm`]: each helmsman's orders;
+//! 5. [`World::integrate`]: hull, propeller, rudder and the interaction forces of this step held
+//!    constant through RK4;
+//! 6. [`World::events`]: grounding, bank contact and hull contact, each noted once when it
+//!    starts, with the time spent in it.
+//!
+//! Choice: a vessel whose side reaches the bank (at its keel's depth) is stranded there: it
+//! stops and is no longer integrated, since the models have no contact forces and sailing on
+//! through the bank would be meaningless. Grounding on the bottom (UKC <= 0, usually from squat)
+//! and hull contact are logged and the vessels sail on, as the thesis's overtaking does; a study
+//! counts them.
+//!
+//! The pair stage visits pairs in a fixed order (i < j), so every vessel sums its contributions
+//! in the same order on any machine. This worlds have one or two vessels and every pair
+//! is tested; the broad phase (a bounding-volume hierarchy) comes with traffic. [`StageTimes`]
+//! counts the wall time of each stage; it never changes a result. The world owns its workspace
+//! (`felt`, `hulls`), reused every step, so a step allocates nothing.
+
+pub mod events;
+
+use std::time::{Duration, Instant};
+
+use crate::error::Divergence;
+use crate::helm::Helm;
+use crate::interaction::Models;
+use crate::interaction::bank::{BankModel, norrbin};
+use crate::interaction::ship_ship::{self, Kind, ShipShipModel};
+use crate::interaction::squat::{Section, barrass};
+use crate::ship::{Integrator, Vessel, Water};
+use crate::validity::{Model, ValidityPolicy};
+use crate::water::{Local, Waterway};
+
+pub use events::{Event, EventKind};
+
+/// What a vessel felt of its surroundings in the last step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Felt {
+    pub local: Local,
+    /// Bank sway force (N) and yaw moment (N m), summed over both banks.
+    pub bank: [f64; 2],
+    /// Ship-to-ship sway force and yaw moment, summed over the pairs.
+    pub ships: [f64; 2],
+    /// The nearest pair this step: (kind, stagger xi', CY, CN), if any.
+    pub pair: Option<(Kind, f64, f64, f64)>,
+    /// Section area of the other ships in this vessel's cross-section, m^2.
+    pub other_ships_area_m2: f64,
+    /// Under-keel clearance at the deepest point, m.
+    pub ukc_m: f64,
+}
+
+impl Felt {
+    fn empty(local: Local) -> Felt {
+        Felt {
+            local,
+            bank: [0.0; 2],
+            ships: [0.0; 2],
+            pair: None,
+            other_ships_area_m2: 0.0,
+            ukc_m: f64::INFINITY,
+        }
+    }
+}
+
+/// Wall time per stage, summed over the steps.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct StageTimes {
+    pub sense: Duration,
+    pub pairs: Duration,
+    pub per_vessel: Duration,
+    pub helm: Duration,
+    pub integrate: Duration,
+    pub events: Duration,
+    pub steps: u64,
+}
+
+/// A world of vessels in one waterway.
+#[derive(Debug, Clone)]
+pub struct World {
+    pub vessels: Vec<Vessel>,
+    pub helms: Vec<Helm>,
+    pub waterway: Waterway,
+    pub models: Models,
+    pub policy: ValidityPolicy,
+    pub dt: f64,
+    pub integrator: Integrator,
+    pub time: f64,
+    pub felt: Vec<Felt>,
+    pub events: events::Log,
+    /// Vessels stranded on a bank (stopped, not integrated).
+    pub stranded: Vec<bool>,
+    pub stage_times: StageTimes,
+}
+
+impl World {
+    pub fn new(
+        vessels: Vec<Vessel>,
+        helms: Vec<Helm>,
+        waterway: Waterway,
+        models: Models,
+        policy: ValidityPolicy,
+        dt: f64,
+        integrator: Integrator,
+    ) -> World {
+        let local = waterway.sense(0.0, 0.0, 0.0);
+        let n = vessels.len();
+        let mut w = World {
+            vessels,
+            helms,
+            waterway,
+            models,
+            policy,
+            dt,
+            integrator,
+            time: 0.0,
+            felt: vec![Felt::empty(local); n],
+            events: events::Log::new(n),
+            stranded: vec![false; n],
+            stage_times: StageTimes::default(),
+        };
+        // The initial state's water, forces and squat, for the first record; no time passes.
+        w.sense();
+        w.pairs();
+        w.per_vessel(0.0);
+        w
+    }
+
+    /// One step of the world.
+    pub fn step(&mut self) -> Result<(), Divergence> {
+        let dt = self.dt;
+        let t0 = Instant::now();
+        self.sense();
+        let t1 = Instant::now();
+        self.pairs();
+        let t2 = Instant::now();
+        self.per_vessel(dt);
+        let t3 = Instant::now();
+        self.helm();
+        let t4 = Instant::now();
+        self.integrate()?;
+        let t5 = Instant::now();
+        self.events();
+        let t6 = Instant::now();
+        let s = &mut self.stage_times;
+        s.sense += t1 - t0;
+        s.pairs += t2 - t1;
+        s.per_vessel += t3 - t2;
+        s.helm += t4 - t3;
+        s.integrate += t5 - t4;
+        s.events += t6 - t5;
+        s.steps += 1;
+        Ok(())
+    }
+
+    /// Stage 1: the local water of every vessel; clears last step's interaction.
+    pub fn sense(&mut self) {
+        for (v, f) in self.vessels.iter().zip(self.felt.iter_mut()) {
+            *f = Felt::empty(self.waterway.sense(v.state[0], v.state[1], v.state[2]));
+        }
+    }
+
+    /// Stage 2: ship-to-ship forces and blockage, pair by pair in a fixed order.
+    pub fn pairs(&mut self) {
+        let n = self.vessels.len();
+        for i in 0..n {
+            for j in i + 1..n {
+                let (a, b) = (
+                    hull(&self.vessels[i], &self.felt[i]),
+                    hull(&self.vessels[j], &self.felt[j]),
+                );
+                // Blockage: the other ship's section, weighed by how much of it is alongside,
+                // counts when it is in the same channel, or in open water within Barrass's
+                // width of influence.
+                for (own, other, k) in [(&a, &b, i), (&b, &a, j)] {
+                    let within = match self.felt[k].local.section {
+                        Section::Channel { .. } => true,
+                        Section::Open => {
+                            let fb = barrass::width_of_influence_m(
+                                self.vessels[k].ship.block_coefficient,
+                                own.beam,
+                            );
+                            ship_ship::lateral(own, other).abs() <= 0.5 * fb
+                        }
+                    };
+                    if within {
+                        self.felt[k].other_ships_area_m2 +=
+                            ship_ship::alongside_fraction(own, other) * other.beam * other.draught;
+                    }
+                }
+                if self.models.ship_ship == ShipShipModel::None {
+                    continue;
+                }
+                let Some(p) = ship_ship::varyani(&a, &b, &self.models.varyani, self.policy) else {
+                    continue;
+                };
+                let model = match p.kind {
+                    Kind::Overtaking => Model::VaryaniOvertaking,
+                    _ => Model::VaryaniEncounter,
+                };
+                for (k, e) in [(i, p.a), (j, p.b)] {
+                    let f = &mut self.felt[k];
+                    f.ships[0] += e.y_n;
+                    f.ships[1] += e.n_nm;
+                    let nearer = f.pair.is_none_or(|(_, xi, _, _)| e.xi.abs() < xi.abs());
+                    if nearer {
+                        f.pair = Some((p.kind, e.xi, e.cy, e.cn));
+                    }
+                    let mut names = [""; 4];
+                    let mut m = 0;
+                    for (out, name) in e.outside.iter().zip(ship_ship::varyani::RATIO_NAMES) {
+                        if *out {
+                            names[m] = name;
+                            m += 1;
+                        }
+                    }
+                    if m > 0 && self.dt > 0.0 {
+                        self.vessels[k].validity.note(model, &names[..m], self.dt);
+                    }
+                }
+            }
+        }
+    }
+
+    /// Stage 3: each vessel's squat and hull factors, then the bank force. `dt` is the time
+    /// counted outside validity boxes (0 while setting up).
+    pub fn per_vessel(&mut self, dt: f64) {
+        let (models, policy) = (self.models, self.policy);
+        for ((v, f), stranded) in self
+            .vessels
+            .iter_mut()
+            .zip(self.felt.iter_mut())
+            .zip(&self.stranded)
+        {
+            v.set_water(Water {
+                depth: f.local.depth_m,
+                section: f.local.section,
+                other_ships_area_m2: f.other_ships_area_m2,
+            });
+            v.sense(dt);
+            f.ukc_m = under_keel_clearance(v);
+            if models.bank == BankModel::Norrbin
+                && !*stranded
+                && let Some(banks) = f.local.banks
+            {
+                let s = &v.ship;
+                let speed = v.speed();
+                let mut outside = false;
+                for b in banks {
+                    let o = norrbin::force(
+                        &norrbin::Input {
+                            speed_m_s: speed,
+                            lpp_m: s.lpp,
+                            beam_m: s.beam,
+                            draught_m: s.draught,
+                            volume_m3: s.displacement,
+                            depth_m: f.local.depth_m,
+                            distance_to_toe_m: b.distance_to_toe_m,
+                            slope: b.slope,
+                            side: b.side,
+                        },
+                        models.sloped_bank_factors,
+                        policy,
+                    );
+                    f.bank[0] += o.y_n;
+                    f.bank[1] += o.n_nm;
+                    outside |= o.outside;
+                }
+                if outside && dt > 0.0 {
+                    v.validity.note(Model::NorrbinBank, &["eta0"], dt);
+                }
+            }
+            v.external = [0.0, f.bank[0] + f.ships[0], f.bank[1] + f.ships[1]];
+        }
+    }
+
+    /// Stage 4: the helmsmen's orders.
+    pub fn helm(&mut self) {
+        for (h, v) in self.helms.iter().zip(self.vessels.iter_mut()) {
+            h.orders(v);
+        }
+    }
+
+    /// Stage 5: actuators and RK4 for every vessel, interaction forces held.
+    pub fn integrate(&mut self) -> Result<(), Divergence> {
+        for (v, stranded) in self.vessels.iter_mut().zip(&self.stranded) {
+            if *stranded {
+                v.state[3..].fill(0.0);
+                v.time += self.dt;
+            } else {
+                v.advance(self.dt, self.integrator)?;
+            }
+        }
+        self.time += self.dt;
+        Ok(())
+    }
+
+    /// Stage 6: grounding, bank contact, hull contact.
+    pub fn events(&mut self) {
+        let n = self.vessels.len();
+        for i in 0..n {
+            let v = &self.vessels[i];
+            let f = &self.felt[i];
+            self.events
+                .set(i, EventKind::Grounding, f.ukc_m <= 0.0, self.time, self.dt);
+            let bank = match self.waterway {
+                Waterway::Channel(c) => {
+                    let keel = c.half_width_at_depth_m(v.sensed.teff);
+                    f.local.offset_m.abs() + 0.5 * v.ship.beam >= keel
+                }
+                Waterway::Open { .. } => false,
+            };
+            self.events
+                .set(i, EventKind::BankContact, bank, self.time, self.dt);
+            self.stranded[i] |= bank;
+        }
+        for i in 0..n {
+            for j in i + 1..n {
+                let (a, b) = (
+                    hull(&self.vessels[i], &self.felt[i]),
+                    hull(&self.vessels[j], &self.felt[j]),
+                );
+                let along = ship_ship::alongside_fraction(&a, &b) > 0.0;
+                let touching = along && ship_ship::lateral(&a, &b).abs() < 0.5 * (a.beam + b.beam);
+                self.events.set_pair(i, j, touching, self.time, self.dt);
+            }
+        }
+    }
+}
+
+/// A vessel as the pair models see it.
+fn hull(v: &Vessel, f: &Felt) -> ship_ship::Hull {
+    ship_ship::Hull {
+        x: v.state[0],
+        y: v.state[1],
+        psi: v.state[2],
+        speed: v.speed(),
+        lpp: v.ship.lpp,
+        beam: v.ship.beam,
+        draught: v.ship.draught,
+        depth: f.local.depth_m,
+    }
+}
+
+/// Under-keel clearance at the deepest end, m: depth minus the static draught at bow and
+/// stern (trim T_aft - T_fwd) plus the squat there.
+pub fn under_keel_clearance(v: &Vessel) -> f64 {
+    let s = &v.ship;
+    let q = v.sensed.squat;
+    let fwd = s.draught - 0.5 * s.trim + q.bow_m();
+    let aft = s.draught + 0.5 * s.trim + q.stern_m();
+    v.sensed.depth - fwd.max(aft)
+}
