@@ -9,6 +9,7 @@ pub mod pd;
 use serde::{Deserialize, Serialize};
 
 use crate::ship::Vessel;
+use crate::ship::calibration::straight_course;
 use crate::units::{rad, rpm_to_rps};
 
 /// A helmsman, as a scenario file gives it (`[vessel.helm]`).
@@ -18,6 +19,10 @@ pub enum HelmSpec {
     /// Nobody at the helm: the initial rudder and rpm orders hold.
     #[default]
     None,
+    /// No course keeping, but the rudder held at the angle that keeps the ship straight in its
+    /// initial water (it cancels the hull's own asymmetry, such as the thesis ship's Y'0 and
+    /// N'0). A perturbed ship is not brought back: the thesis's "no control".
+    NeutralRudder,
     /// Constant orders from the start.
     Constant {
         rudder_deg: f64,
@@ -37,6 +42,25 @@ pub enum HelmSpec {
     },
 }
 
+/// The rudder angle that keeps a vessel straight at its current speed and rpm in its water.
+fn neutral_rudder(vessel: &Vessel) -> Result<f64, String> {
+    straight_course(
+        &vessel.ship,
+        &vessel.coefficients,
+        vessel.state[3],
+        vessel.rps,
+    )
+    .map(|(delta, _)| delta)
+    .ok_or_else(|| {
+        format!(
+            "no rudder angle within {:.1} deg keeps {} straight at {:.2} m/s",
+            vessel.ship.rudder.max.to_degrees(),
+            vessel.name,
+            vessel.state[3]
+        )
+    })
+}
+
 /// A helmsman at work.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Helm {
@@ -46,10 +70,15 @@ pub enum Helm {
 }
 
 impl Helm {
-    /// The helmsman of a spec, for a vessel in its initial state.
-    pub fn new(spec: &HelmSpec, vessel: &Vessel) -> Helm {
-        match *spec {
+    /// The helmsman of a spec, for a vessel in its initial state and water. Fails (with the
+    /// reason) when a neutral rudder angle does not exist within the rudder's limit.
+    pub fn new(spec: &HelmSpec, vessel: &Vessel) -> Result<Helm, String> {
+        Ok(match *spec {
             HelmSpec::None => Helm::None,
+            HelmSpec::NeutralRudder => Helm::Constant {
+                rudder: neutral_rudder(vessel)?,
+                rps: None,
+            },
             HelmSpec::Constant { rudder_deg, rpm } => Helm::Constant {
                 rudder: rad(rudder_deg),
                 rps: rpm.map(rpm_to_rps),
@@ -62,8 +91,9 @@ impl Helm {
                 heading: heading_deg.map_or(vessel.state[2], rad),
                 kp,
                 kd_s,
+                neutral: neutral_rudder(vessel)?,
             }),
-        }
+        })
     }
 
     /// Give this step's orders to the vessel.

@@ -239,7 +239,7 @@ impl Scenario {
                 c.within(&k("n_rps"), n, -50.0, 50.0)?;
             }
             match v.helm {
-                HelmSpec::None => {}
+                HelmSpec::None | HelmSpec::NeutralRudder => {}
                 HelmSpec::Constant { rudder_deg, rpm } => {
                     c.within(&k("helm.rudder_deg"), rudder_deg, -90.0, 90.0)?;
                     if let Some(r) = rpm {
@@ -347,7 +347,15 @@ impl Scenario {
             let mut helms = Vec::with_capacity(ships.len());
             for (i, (spec, ship)) in f.vessels.iter().zip(&ships).enumerate() {
                 let v = self.place(i, spec, ship, &waterway, &depth_field, options)?;
-                helms.push(Helm::new(&spec.helm, &v));
+                let helm = Helm::new(&spec.helm, &v).map_err(|e| {
+                    InputError::new(
+                        src,
+                        format!("vessel[{i}].helm"),
+                        e,
+                        "give constant orders (kind = \"constant\") or a PD helmsman instead",
+                    )
+                })?;
+                helms.push(helm);
                 vessels.push(v);
             }
             let dt = f.scenario.dt_s;

@@ -45,6 +45,43 @@ pub fn self_propulsion_rps(ship: &Ship, c: &StepCoefficients, u: f64) -> Option<
     Some(0.5 * (lo + hi))
 }
 
+/// The rudder angle (rad) and drift v (m/s) that hold a straight course (r = 0) at surge `u`
+/// and `n` rev/s: Y = N = 0, by Newton's method on (v, delta) with a finite-difference
+/// Jacobian. A hull with constant terms (the thesis ship's Y'0 and N'0, the propeller's
+/// asymmetry) needs a small angle to go straight. None if no angle within the rudder's limit
+/// does it.
+pub fn straight_course(ship: &Ship, c: &StepCoefficients, u: f64, n: f64) -> Option<(f64, f64)> {
+    let f = |v: f64, d: f64| {
+        let t = ship.forces(c, u, v, 0.0, d, n).0.total();
+        [t[1], t[2] / ship.lpp]
+    };
+    let scale = ship.q.max(1.0) * u.abs().max(0.1).powi(2);
+    let (mut v, mut d) = (0.0, 0.0);
+    for _ in 0..50 {
+        let r = f(v, d);
+        if r[0].abs().max(r[1].abs()) < 1e-12 * scale {
+            return (d.abs() <= ship.rudder.max).then_some((d, v));
+        }
+        let (hv, hd) = (1e-6 * u.abs().max(0.1), 1e-6);
+        let fv = f(v + hv, d);
+        let fd = f(v, d + hd);
+        let j = [
+            [(fv[0] - r[0]) / hv, (fd[0] - r[0]) / hd],
+            [(fv[1] - r[1]) / hv, (fd[1] - r[1]) / hd],
+        ];
+        let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+        if det == 0.0 || !det.is_finite() {
+            return None;
+        }
+        v -= (j[1][1] * r[0] - j[0][1] * r[1]) / det;
+        d -= (j[0][0] * r[1] - j[1][0] * r[0]) / det;
+        if !(v.is_finite() && d.is_finite()) || d.abs() > 2.0 * ship.rudder.max {
+            return None;
+        }
+    }
+    None
+}
+
 pub(crate) fn calibrate_design_point(ship: &mut Ship, source: &str) -> Result<(), InputError> {
     let v = ship.design_speed;
     let calibrate_resistance =

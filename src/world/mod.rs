@@ -175,24 +175,25 @@ impl World {
                     hull(&self.vessels[i], &self.felt[i]),
                     hull(&self.vessels[j], &self.felt[j]),
                 );
-                // Blockage: the other ship's section, weighed by how much of it is alongside,
-                // counts when it is in the same channel, or in open water within Barrass's
-                // width of influence.
+                // Blockage: the other ship's section, weighed by how much of it is alongside and,
+                // in open water, by how much of its beam lies within Barrass's width of influence
+                // (so that it fades in smoothly); in a channel it blocks the same cross-section.
                 for (own, other, k) in [(&a, &b, i), (&b, &a, j)] {
-                    let within = match self.felt[k].local.section {
-                        Section::Channel { .. } => true,
+                    let lateral_share = match self.felt[k].local.section {
+                        Section::Channel { .. } => 1.0,
                         Section::Open => {
                             let fb = barrass::width_of_influence_m(
                                 self.vessels[k].ship.block_coefficient,
                                 own.beam,
                             );
-                            ship_ship::lateral(own, other).abs() <= 0.5 * fb
+                            let sp = ship_ship::lateral(own, other).abs();
+                            ((0.5 * fb + 0.5 * other.beam - sp) / other.beam).clamp(0.0, 1.0)
                         }
                     };
-                    if within {
-                        self.felt[k].other_ships_area_m2 +=
-                            ship_ship::alongside_fraction(own, other) * other.beam * other.draught;
-                    }
+                    self.felt[k].other_ships_area_m2 += lateral_share
+                        * ship_ship::alongside_fraction(own, other)
+                        * other.beam
+                        * other.draught;
                 }
                 if self.models.ship_ship == ShipShipModel::None {
                     continue;
