@@ -96,6 +96,16 @@ fn max_abs(s: &Series, f: impl Fn(&crate::record::series::Row) -> f64) -> f64 {
     s.rows.iter().map(|r| f(r).abs()).fold(0.0, f64::max)
 }
 
+/// Vessel-steps per second of wall time.
+pub fn vessel_steps_per_s(run: &VesselRun) -> f64 {
+    let n = run.steps as f64 * run.world.vessels.len() as f64;
+    if run.wall_s > 0.0 {
+        n / run.wall_s
+    } else {
+        0.0
+    }
+}
+
 /// The summary of a run, as JSON with units in the keys.
 pub fn summary(run: &VesselRun) -> Value {
     let w = &run.world;
@@ -148,13 +158,12 @@ pub fn summary(run: &VesselRun) -> Value {
             })
         })
         .collect();
-    let vessel_steps = run.steps as f64 * w.vessels.len() as f64;
+    // No wall times here: the summary is an output, and outputs are byte-identical for the
+    // same inputs. The text summary prints the speed.
     json!({
         "variant": run.variant,
         "simulated_s": w.time,
         "steps": run.steps,
-        "wall_s": run.wall_s,
-        "vessel_steps_per_s": if run.wall_s > 0.0 { vessel_steps / run.wall_s } else { 0.0 },
         "vessels": vessels,
     })
 }
@@ -171,7 +180,7 @@ pub fn summary_text(run: &VesselRun) -> String {
         run.world.time,
         run.steps,
         run.wall_s,
-        j["vessel_steps_per_s"].as_f64().unwrap_or(0.0)
+        vessel_steps_per_s(run)
     ));
     for v in j["vessels"].as_array().into_iter().flatten() {
         let f = |k: &str| v[k].as_f64().unwrap_or(f64::NAN);
