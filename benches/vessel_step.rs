@@ -74,5 +74,11 @@ fn zigzag(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, steady_turn, zigzag);
+// Criterion's own HTML plots are off: its plotters backend would look for a system font, and
+// this crate's plotters is built with the bundled-font (ab_glyph) feature only.
+criterion_group! {
+    name = benches;
+    config = Criterion::default().without_plots();
+    targets = steady_turn, zigzag
+}
 criterion_main!(benches);

@@ -20,8 +20,8 @@
 //!
 //! The pair stage visits pairs in a fixed order (i < j), so every vessel sums its contributions
 //! in the same order on any machine. This worlds have one or two vessels and every pair
-//! is tested; the broad phase (a bounding-volume hierarchy) comes with traffic. [`StageTimes`]
-//! counts the wall time of each stage; it never changes a result. The world owns its workspace
+//! is tested; the broad phase (a bounding-volume hierarchy) comes with traffic. With `profile`
+//! set, [`StageTimes`] counts the wall time of each stage; it never changes a result. The world owns its workspace
 //! (`felt`, `hulls`), reused every step, so a step allocates nothing.
 
 pub mod events;
@@ -96,6 +96,9 @@ pub struct World {
     pub events: events::Log,
     /// Vessels stranded on a bank (stopped, not integrated).
     pub stranded: Vec<bool>,
+    /// Time every stage into `stage_times` (off by default: reading the clock six times a step
+    /// costs about as much as a small stage).
+    pub profile: bool,
     pub stage_times: StageTimes,
 }
 
@@ -123,6 +126,7 @@ impl World {
             felt: vec![Felt::empty(local); n],
             events: events::Log::new(n),
             stranded: vec![false; n],
+            profile: false,
             stage_times: StageTimes::default(),
         };
         // The initial state's water, forces and squat, for the first record; no time passes.
@@ -134,6 +138,16 @@ impl World {
 
     /// One step of the world.
     pub fn step(&mut self) -> Result<(), Divergence> {
+        if !self.profile {
+            self.sense();
+            self.pairs();
+            self.per_vessel(self.dt);
+            self.helm();
+            self.integrate()?;
+            self.events();
+            self.stage_times.steps += 1;
+            return Ok(());
+        }
         let dt = self.dt;
         let t0 = Instant::now();
         self.sense();

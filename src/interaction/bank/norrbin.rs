@@ -24,6 +24,8 @@
 //! - The static draught and depth enter T/H, as in the thesis (models in the tank were free to
 //!   heave and pitch, so squat is in the regression already).
 //! - Speed is the speed through the water; astern the force is the same (Fn^2).
+//! - Infinite depth gives no force: a bank belongs to a channel, and a channel has a depth (the
+//!   scenario checks it); the formula itself would stay finite as T/H tends to 0.
 
 use super::Side;
 use crate::units::{G, RHO_SEA};

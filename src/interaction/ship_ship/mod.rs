@@ -7,8 +7,9 @@
 //! otherwise a crossing, for which Varyani's generic equations have no form (no force; counted
 //! in the run's pair statistics). Choices:
 //! - The stagger is measured along each ship's own heading in an encounter, and along the mean
-//!   heading in an overtaking; the separation Sp is each ship's lateral distance to the other's
-//!   centreline, perpendicular to its own heading, over its own length.
+//!   heading in an overtaking; the separation Sp is the lateral distance of the other ship's
+//!   midship from the ship's own centreline, perpendicular to its own heading, over its own
+//!   length.
 //! - H/T is the local depth over the ship's static draught (thesis chapter 3: the tank models
 //!   were free to heave and pitch, so squat is in the regression already).
 //! - The speeds are the speeds through the water, sqrt(u^2 + v^2). The faster ship of a
@@ -141,9 +142,28 @@ pub fn varyani(a: &Hull, b: &Hull, c: &Choices, policy: ValidityPolicy) -> Optio
     if lat_a.abs() / a.lpp >= far && lat_b.abs() / b.lpp >= far {
         return None;
     }
+    // q = 0.5 rho V1 V2 B T (eq 3.13): a ship at rest feels nothing and causes nothing; the
+    // ratios (0/0) are never formed.
+    if a.speed * b.speed == 0.0 {
+        return (kind != Kind::Crossing).then_some(Pair {
+            kind,
+            a: Effect::default(),
+            b: Effect::default(),
+            a_overtakes: kind == Kind::Overtaking && a.speed > b.speed,
+        });
+    }
     let q = |own: &Hull| 0.5 * RHO_SEA * a.speed * b.speed * own.beam * own.draught;
-    // C1: s = +1 when the other ship is to port.
-    let side = |lat: f64| if lat < 0.0 { 1.0 } else { -1.0 };
+    // C1: s = +1 when the other ship is to port (0 dead ahead or astern, where the force,
+    // odd in the offset, vanishes).
+    let side = |lat: f64| {
+        if lat < 0.0 {
+            1.0
+        } else if lat > 0.0 {
+            -1.0
+        } else {
+            0.0
+        }
+    };
     let effect = |own: &Hull, lat: f64, xi: f64, cy: f64, cn: f64, taper: f64, out| Effect {
         y_n: side(lat) * cy * q(own) * taper,
         n_nm: side(lat) * cn * q(own) * own.lpp * taper,
@@ -157,7 +177,7 @@ pub fn varyani(a: &Hull, b: &Hull, c: &Choices, policy: ValidityPolicy) -> Optio
         Kind::Encounter => {
             let xi_a = -dot((b.x - a.x, b.y - a.y), a.forward()) / half;
             let xi_b = -dot((a.x - b.x, a.y - b.y), b.forward()) / half;
-            if xi_a.abs() > XI_MAX {
+            if xi_a.abs() > XI_MAX && xi_b.abs() > XI_MAX {
                 return None;
             }
             let ra = ratios(a, b, lat_a, b.speed / a.speed);
@@ -291,6 +311,44 @@ mod tests {
         )
         .unwrap();
         assert_eq!((p.a.y_n, p.b.y_n, p.a.n_nm, p.b.n_nm), (0.0, 0.0, 0.0, 0.0));
+        // Both at rest, or one stopped under extrapolate: zero, never NaN.
+        for (va, vb, pol) in [
+            (0.0, 0.0, ValidityPolicy::Clamp),
+            (0.0, 5.0, ValidityPolicy::Extrapolate),
+        ] {
+            let p = varyani(
+                &hull(0.0, 120.0, 0.0, va),
+                &hull(10.0, 0.0, 0.0, vb),
+                &c,
+                pol,
+            )
+            .unwrap();
+            assert_eq!((p.a.y_n, p.b.y_n, p.a.n_nm, p.b.n_nm), (0.0, 0.0, 0.0, 0.0));
+        }
+        // In line ahead (no lateral offset) there is no sideways force, and it grows smoothly
+        // with the offset.
+        for pol in [ValidityPolicy::Clamp, ValidityPolicy::Extrapolate] {
+            let inline = varyani(
+                &hull(-150.0, 0.0, 0.0, 8.0),
+                &hull(0.0, 0.0, 0.0, 5.0),
+                &c,
+                pol,
+            )
+            .unwrap();
+            assert_eq!((inline.a.y_n, inline.b.y_n), (0.0, 0.0));
+        }
+        let off = |y: f64| {
+            varyani(
+                &hull(-150.0, y, 0.0, 8.0),
+                &hull(0.0, 0.0, 0.0, 5.0),
+                &c,
+                ValidityPolicy::Clamp,
+            )
+            .unwrap()
+            .b
+            .y_n
+        };
+        assert!((off(0.1) / off(0.2) - 0.5).abs() < 1e-3);
         // A distant ship gives vanishing force, abeam or far ahead.
         let near = varyani(
             &hull(0.0, 120.0, 0.0, 8.0),

@@ -21,7 +21,9 @@
 //! is used as it stands. B1 and B2 keep their own depth dependence through S.
 //! Speed through the water below zero (going astern) squats like ahead: Vk = |V|.
 
-use super::{BoxRange, Input, Quantity, Squat, blockage, range, split_max};
+use super::{
+    BoxRange, FNH_SUBCRITICAL, Input, Quantity, Section, Squat, blockage, range, split_max,
+};
 use crate::units::{G, ms_to_kn};
 use crate::validity::ValidityPolicy;
 
@@ -65,7 +67,8 @@ pub fn bow_share(block_coefficient: f64) -> f64 {
 
 /// (B1) Barrass 1979, PIANC form.
 pub fn b1(i: &Input) -> Squat {
-    let s = blockage(i, true);
+    // S/(1 - S) is meaningless at S >= 1 (a blocked channel): held at S = 0.99.
+    let s = blockage(i, true).min(0.99);
     let vk = ms_to_kn(i.speed_m_s.abs());
     let z = i.block_coefficient * (s / (1.0 - s)).powf(2.0 / 3.0) * vk.powf(2.08) / 30.0;
     split_max(z, bow_share(i.block_coefficient))
@@ -79,18 +82,20 @@ pub fn b2(i: &Input) -> Squat {
     split_max(z, bow_share(i.block_coefficient))
 }
 
-/// (B3) Barrass 2004, with the deep-side scaling under clamp.
+/// (B3) Barrass 2004, with the deep-side scaling under clamp in open water (in a channel the
+/// depth enters through S).
 pub fn b3_squat(i: &Input, policy: ValidityPolicy) -> Squat {
     let (mut z, _) = b3(i.block_coefficient, blockage(i, true), i.speed_m_s);
-    if policy == ValidityPolicy::Clamp {
+    if policy == ValidityPolicy::Clamp && i.section == Section::Open {
         z *= deep_side_scale(i.speed_m_s, i.depth_m, i.draught_m);
     }
     split_max(z, bow_share(i.block_coefficient))
 }
 
 /// Tuck's depth dependence of sinkage, S(H) / S(H_box) at the same speed, for water deeper than
-/// the box's H/T = 1.4; 1 inside it. With Fnh^2 = V^2/(g H) and f = Fnh^2/sqrt(1 - Fnh^2); where
-/// the flow at the box edge would be supercritical, the leading order H_box/H.
+/// the box's H/T = 1.4; 1 inside it. With Fnh^2 = V^2/(g H), each held at most at
+/// [`FNH_SUBCRITICAL`]^2 (so that the ratio stays continuous in speed where the flow at the box
+/// edge nears critical), and f = Fnh^2/sqrt(1 - Fnh^2). At rest, the leading order H_box/H.
 #[inline]
 pub fn deep_side_scale(speed_m_s: f64, depth_m: f64, draught_m: f64) -> f64 {
     let edge = H_OVER_T_MAX * draught_m;
@@ -102,12 +107,14 @@ pub fn deep_side_scale(speed_m_s: f64, depth_m: f64, draught_m: f64) -> f64 {
     }
     let v2 = speed_m_s * speed_m_s;
     let f = |h: f64| {
-        let f2 = v2 / (G * h);
-        (f2 < 1.0).then(|| f2 / (1.0 - f2).sqrt())
+        let f2 = (v2 / (G * h)).min(FNH_SUBCRITICAL * FNH_SUBCRITICAL);
+        f2 / (1.0 - f2).sqrt()
     };
-    match (f(depth_m), f(edge)) {
-        (Some(a), Some(b)) if b > 0.0 => a / b,
-        _ => edge / depth_m,
+    let b = f(edge);
+    if b > 0.0 {
+        f(depth_m) / b
+    } else {
+        edge / depth_m
     }
 }
 
@@ -217,16 +224,43 @@ mod tests {
         let edge = sq(1.4, ValidityPolicy::Clamp);
         assert_eq!(edge, sq(1.4, ValidityPolicy::Extrapolate));
         assert!((sq(1.4000001, ValidityPolicy::Clamp) - edge).abs() < 1e-5);
+        // (At 7.7 m/s the Fnh at H/T 1.4 and 1.6 is above 0.7, where the scale is held at 1.)
         let mut last = edge;
         for ht in [1.6, 2.0, 4.0, 10.0, 100.0] {
             let z = sq(ht, ValidityPolicy::Clamp);
-            assert!(z < last, "H/T {ht}: {z}");
+            assert!(z < last || (ht < 1.7 && z == last), "H/T {ht}: {z}");
             last = z;
         }
         // Far from the box it falls like 1/H: 10 times deeper, about 10 times less.
         let ratio = sq(10.0, ValidityPolicy::Clamp) / sq(100.0, ValidityPolicy::Clamp);
         assert!((ratio - 10.0).abs() < 0.5, "{ratio}");
         assert_eq!(sq(100.0, ValidityPolicy::Extrapolate), edge);
+    }
+
+    /// The deep-side scale is continuous in speed, also where the edge flow nears critical
+    /// (T = 3 m, H = 6 m: the edge Fnh passes 0.7 near 5.7 m/s).
+    #[test]
+    fn deep_side_scale_is_continuous_in_speed() {
+        let mut last = deep_side_scale(0.5, 6.0, 3.0);
+        let mut v = 0.5;
+        while v < 9.0 {
+            v += 0.01;
+            let s = deep_side_scale(v, 6.0, 3.0);
+            assert!(
+                s > 0.0 && s <= 1.0 && (s - last).abs() < 0.01,
+                "{v}: {s} after {last}"
+            );
+            last = s;
+        }
+    }
+
+    /// In a channel the clamp does not touch B3: the depth is in the blockage.
+    #[test]
+    fn channel_b3_is_not_scaled() {
+        let mut i = in_channel(0.7, 0.13, 8.0);
+        i.depth_m = 17.4;
+        let c = b3_squat(&i, ValidityPolicy::Clamp);
+        assert_eq!(c, b3_squat(&i, ValidityPolicy::Extrapolate));
     }
 
     #[test]

@@ -11,12 +11,22 @@ use super::{BoxRange, Input, Quantity, Squat, range, split_max, tuck_f};
 use crate::validity::ValidityPolicy;
 
 pub const CS: f64 = 2.4;
-pub const BOX: &[BoxRange] = &[
+const COMMON: [BoxRange; 5] = [
     range(Quantity::BlockCoefficient, 0.6, 0.8),
     range(Quantity::LOverB, 5.5, 8.5),
     range(Quantity::BOverT, 2.19, 3.5),
     range(Quantity::HOverT, 1.1, 2.0),
     range(Quantity::Fnh, 0.0, 0.7),
+];
+pub const BOX: &[BoxRange] = &COMMON;
+/// In a channel: unrestricted water only, so any blockage is outside the box.
+pub const BOX_CHANNEL: &[BoxRange] = &[
+    COMMON[0],
+    COMMON[1],
+    COMMON[2],
+    COMMON[3],
+    COMMON[4],
+    range(Quantity::Blockage, 0.0, 0.0),
 ];
 
 /// The bow squat S_b, m.

@@ -123,7 +123,13 @@ impl Formula {
                 }
             }
             Formula::TuckHooft => tuck_hooft::BOX,
-            Formula::Icorels => icorels::BOX,
+            Formula::Icorels => {
+                if channel {
+                    icorels::BOX_CHANNEL
+                } else {
+                    icorels::BOX
+                }
+            }
             Formula::Huuska => {
                 if channel {
                     huuska::BOX_CHANNEL

@@ -37,9 +37,11 @@
 //!
 //! Validity (Tables 3.1 and 3.3): encounter H/T 1.2-2.0, L1/L2 0.8-1.2, V2/V1 0.5-2.0, Sp/L
 //! 0.2-1.0; overtaking H/T 1.2-2.0, L1/L2 0.7-1.2, speed ratio 1.5-3.0, Sp/L 0.2-0.7. Under
-//! clamp each ratio is held in its box, except a separation beyond the box: there the power law
+//! clamp each ratio is held in its box, except the separation: beyond the box the power law
 //! goes on decaying (holding it would keep ships 10 L apart interacting as at 1 L), and the
-//! force is tapered linearly to zero between [`FAR_TAPER_SP_OVER_L`]. Deeper than H/T 2.0 the
+//! force is tapered linearly to zero between [`FAR_TAPER_SP_OVER_L`]; nearer than the box the
+//! force fades linearly from its box-edge value to zero at Sp = 0, since it is odd in the
+//! lateral offset (ships in line ahead feel no sideways force). Deeper than H/T 2.0 the
 //! clamp holds the H/T 2.0 force; extrapolate follows the power law, which vanishes in deep
 //! water (infinite depth), so extrapolate is for sensitivity studies only.
 
@@ -116,12 +118,15 @@ pub const OFF_STANDARD_TOLERANCE: f64 = 0.05;
 /// separations Sp/L.
 pub const FAR_TAPER_SP_OVER_L: (f64, f64) = (2.0, 4.0);
 
+/// The nearest separation Sp/L the extrapolate policy evaluates at.
+pub const NEAREST_SP_OVER_L: f64 = 1e-3;
+
 /// The ratios that set a ship's interaction, from the ships' states.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Ratios {
     /// Local depth over the ship's static draught.
     pub h_over_t: f64,
-    /// Lateral separation of the centrelines over the ship length (formulas: L of ship 1).
+    /// Lateral separation over the ship's own length.
     pub sp_over_l: f64,
     /// L1 / L2.
     pub l1_over_l2: f64,
@@ -172,7 +177,14 @@ impl Ratios {
             }
         }
         let (t0, t1) = FAR_TAPER_SP_OVER_L;
-        let taper = ((t1 - a[1]) / (t1 - t0)).clamp(0.0, 1.0);
+        let mut taper = ((t1 - a[1]) / (t1 - t0)).clamp(0.0, 1.0);
+        match policy {
+            // Nearer than the box: the force, odd in the lateral offset, fades linearly to 0
+            // at Sp = 0 (ships in line ahead), from its value at the box edge.
+            ValidityPolicy::Clamp => taper *= (a[1] / b.lo[1]).min(1.0),
+            // The power law (Sp/L)^-p is infinite at 0: held at 1e-3.
+            ValidityPolicy::Extrapolate => v[1] = v[1].max(NEAREST_SP_OVER_L),
+        }
         (out, Ratios::from_array(v), taper)
     }
 }
@@ -329,5 +341,13 @@ mod tests {
         assert!((taper - 0.5).abs() < 1e-12);
         let (_, e, _) = r.apply(&b, ValidityPolicy::Extrapolate);
         assert_eq!(e, r);
+        // Nearer than the box: the force fades to 0 at Sp = 0.
+        let near = Ratios {
+            sp_over_l: 0.05,
+            ..r
+        };
+        let (_, v, taper) = near.apply(&b, ValidityPolicy::Clamp);
+        assert_eq!(v.sp_over_l, 0.2);
+        assert!((taper - 0.25).abs() < 1e-12);
     }
 }
