@@ -65,10 +65,18 @@ pub const SENSE_TOLERANCE_M: f64 = 1e-7;
 /// Below the 0.02 rad of [`sin_cos_near`]'s series, with room for the RK4 stages of a step.
 const HEADING_ANCHOR_RAD: f64 = 0.01;
 
-/// What `sense` remembers between steps: the effective draught and box flags of the last
-/// factor evaluation.
+/// The squat is reused while the speed stays within this of its last evaluation, m/s. Squat
+/// goes as V^2 (or faster), so this moves it by about 2e-9 of itself, far below
+/// [`SENSE_TOLERANCE_M`] for any squat under 50 m.
+pub const SQUAT_SPEED_TOLERANCE_M_S: f64 = 1e-9;
+
+/// What `sense` remembers between steps: the last squat evaluation and its inputs, and the
+/// effective draught and box flags of the last factor evaluation.
 #[derive(Debug, Clone, Copy)]
 struct SenseMemo {
+    squat: (Squat, squat::Outside),
+    squat_water: Option<Water>,
+    squat_speed: f64,
     teff: f64,
     kijima_out: kijima::Outside,
     surge_out: bool,
@@ -80,6 +88,9 @@ struct SenseMemo {
 impl Default for SenseMemo {
     fn default() -> Self {
         Self {
+            squat: (Squat::ZERO, squat::Outside::default()),
+            squat_water: None,
+            squat_speed: f64::NAN,
             teff: f64::NAN,
             kijima_out: kijima::Outside::default(),
             surge_out: false,
@@ -243,21 +254,33 @@ impl Vessel {
         let water = self.sensed.water;
         let depth = water.depth;
         let memo = &mut self.memo;
-        let (sq, sq_out) = squat::evaluate(
-            self.options.squat,
-            &squat::Input {
-                speed_m_s: speed,
-                lpp_m: s.lpp,
-                beam_m: s.beam,
-                draught_m: s.draught,
-                block_coefficient: s.block_coefficient,
-                volume_m3: s.displacement,
-                depth_m: depth,
-                section: water.section,
-                other_ships_area_m2: water.other_ships_area_m2,
-            },
-            self.options.validity,
-        );
+        // The squat is re-evaluated when the water or the speed has changed (see
+        // SQUAT_SPEED_TOLERANCE_M_S); a vessel holding its speed in the same water reuses it.
+        let same = memo.squat_water == Some(water)
+            && (speed - memo.squat_speed).abs() <= SQUAT_SPEED_TOLERANCE_M_S;
+        let (sq, sq_out) = if same {
+            memo.squat
+        } else {
+            let out = squat::evaluate(
+                self.options.squat,
+                &squat::Input {
+                    speed_m_s: speed,
+                    lpp_m: s.lpp,
+                    beam_m: s.beam,
+                    draught_m: s.draught,
+                    block_coefficient: s.block_coefficient,
+                    volume_m3: s.displacement,
+                    depth_m: depth,
+                    section: water.section,
+                    other_ships_area_m2: water.other_ships_area_m2,
+                },
+                self.options.validity,
+            );
+            memo.squat = out;
+            memo.squat_water = Some(water);
+            memo.squat_speed = speed;
+            out
+        };
         let squat = sq.max_m().max(0.0);
         let teff = s.draught + squat;
         // The factors move with Teff only; skip them when it has not moved (see SENSE_TOLERANCE_M).
