@@ -315,11 +315,16 @@ fn squat_with_static_trim() {
         "{}",
         zero.max_squat_m
     );
+    let tuck = zero.extra_squat[0];
+    assert!((tuck.max_m() - 0.103).abs() < 0.005, "{tuck:?}");
+    // Tuck/Hooft trims by the head (T_aft - T_fwd < 0), as the thesis reports for this Cb,
+    // by 0.025 deg at 2 m/s (formulas.md 14.7), and the static trim adds to it.
     assert!(
-        (zero.extra_squat_m[0] - 0.103).abs() < 0.005,
-        "{}",
-        zero.extra_squat_m[0]
+        (-tuck.trim_m / 120.0 - 0.0251f64.to_radians()).abs() < 1e-5,
+        "{tuck:?}"
     );
+    let tuck_plus = plus.extra_squat[0];
+    assert!((tuck_plus.trim_m - tuck.trim_m).abs() < 1e-6);
     // Static trim moves the deepest point, so the under-keel clearance falls by half of it.
     assert!((zero.ukc_m - plus.ukc_m - 0.2175).abs() < 0.01);
 }

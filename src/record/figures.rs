@@ -75,12 +75,14 @@ fn range(lines: &[Line], axis: usize) -> (f64, f64) {
     if !lo.is_finite() || !hi.is_finite() {
         return (0.0, 1.0);
     }
-    let span = hi - lo;
-    let pad = if span > 1e-12 * hi.abs().max(lo.abs()).max(1e-300) {
-        0.05 * span
-    } else {
-        0.1 * hi.abs().max(1.0)
-    };
+    // A flat line gets a span of 2 % of its value (or 1e-3 about zero), so that the ticks do
+    // not resolve rounding noise.
+    let min_span = (0.02 * hi.abs().max(lo.abs())).max(1e-3);
+    if hi - lo < min_span {
+        let c = 0.5 * (hi + lo);
+        return (c - 0.5 * min_span, c + 0.5 * min_span);
+    }
+    let pad = 0.05 * (hi - lo);
     (lo - pad, hi + pad)
 }
 

@@ -2,7 +2,7 @@
 //! in each column name (degrees and knots only where the name says so).
 
 use crate::interaction::ship_ship::Kind;
-use crate::interaction::squat::{self, Formula};
+use crate::interaction::squat::{self, Formula, Squat};
 use crate::units::{deg, ms_to_kn, rps_to_rpm};
 use crate::world::World;
 
@@ -43,8 +43,8 @@ pub struct Row {
     pub teff_m: f64,
     /// Offset from the channel centreline, m (0 in open water).
     pub offset_m: f64,
-    /// Maximum squat by each of the extra formulas, m.
-    pub extra_squat_m: Vec<f64>,
+    /// The squat by each of the extra formulas (sinkage and dynamic trim).
+    pub extra_squat: Vec<Squat>,
 }
 
 /// A vessel's rows.
@@ -103,9 +103,7 @@ impl Series {
                     section: v.sensed.water.section,
                     other_ships_area_m2: v.sensed.water.other_ships_area_m2,
                 };
-                squat::evaluate(formula, &input, v.options.validity)
-                    .0
-                    .max_m()
+                squat::evaluate(formula, &input, v.options.validity).0
             })
             .collect();
         self.rows.push(Row {
@@ -139,7 +137,7 @@ impl Series {
             ukc_m: f.ukc_m,
             teff_m: v.sensed.teff,
             offset_m: f.local.offset_m,
-            extra_squat_m: extra,
+            extra_squat: extra,
         });
     }
 
@@ -149,7 +147,8 @@ impl Series {
         let mut s = String::with_capacity(300 * (self.rows.len() + 1));
         s.push_str("t_s,x_m,y_m,heading_deg,u_m_s,v_m_s,r_deg_s,speed_kn,rudder_deg,rudder_order_deg,rpm,x_hydro_n,y_hydro_n,n_hydro_nm,y_bank_n,n_bank_nm,y_ships_n,n_ships_nm,pair,stagger,cy,cn,sinkage_m,trim_m,bow_squat_m,stern_squat_m,max_squat_m,ukc_m,teff_m,offset_m");
         for f in &self.extra {
-            s.push_str(&format!(",squat_{}_m", f.name()));
+            let n = f.name();
+            s.push_str(&format!(",{n}_sinkage_m,{n}_trim_m,{n}_max_m"));
         }
         s.push('\n');
         let opt = |x: f64, p: usize| {
@@ -193,8 +192,13 @@ impl Series {
                 r.teff_m,
                 r.offset_m,
             ));
-            for z in &r.extra_squat_m {
-                s.push_str(&format!(",{z:.5}"));
+            for z in &r.extra_squat {
+                s.push_str(&format!(
+                    ",{:.5},{:.5},{:.5}",
+                    z.sinkage_m,
+                    z.trim_m,
+                    z.max_m()
+                ));
             }
             s.push('\n');
         }

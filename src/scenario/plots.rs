@@ -107,21 +107,44 @@ pub fn vessel_figures(name: &str, runs: &[VesselRun]) -> Vec<Figure> {
         ));
     }
     figs.push(trajectory(name, runs));
-    let mut squat = lines(runs, t, |r| r.max_squat_m);
-    for l in &mut squat {
-        l.label = format!("{} max", l.label);
-    }
-    let mut mean = lines(runs, t, |r| r.sinkage_m);
-    for l in &mut mean {
-        l.label = format!("{} mean", l.label);
-    }
-    squat.extend(mean);
+    // The vessel's formula (Teff) and each extra formula: mean and maximum sinkage, total trim.
+    let label =
+        |run: &VesselRun, i: usize, what: &str, f: &str| format!("{} {what}, {f}", run.label(i));
+    let (mut sink, mut trim) = (Vec::new(), Vec::new());
     for run in runs {
         for (i, s) in run.series.iter().enumerate() {
-            for (k, formula) in s.extra.iter().enumerate() {
-                squat.push(Line::new(
-                    format!("{} max, {}", run.label(i), formula.name()),
-                    s.rows.iter().map(|r| (r.t_s, r.extra_squat_m[k])).collect(),
+            let own = run.world.vessels[i].options.squat.name();
+            let static_trim = run.world.vessels[i].ship.trim;
+            sink.push(Line::new(
+                label(run, i, "max", own),
+                s.rows.iter().map(|r| (r.t_s, r.max_squat_m)).collect(),
+            ));
+            sink.push(Line::new(
+                label(run, i, "mean", own),
+                s.rows.iter().map(|r| (r.t_s, r.sinkage_m)).collect(),
+            ));
+            trim.push(Line::new(
+                label(run, i, "trim", own),
+                s.rows.iter().map(|r| (r.t_s, r.trim_m)).collect(),
+            ));
+            for (k, f) in s.extra.iter().enumerate() {
+                let at = |g: fn(&crate::interaction::squat::Squat) -> f64| {
+                    s.rows
+                        .iter()
+                        .map(|r| (r.t_s, g(&r.extra_squat[k])))
+                        .collect::<Vec<_>>()
+                };
+                sink.push(Line::new(label(run, i, "max", f.name()), at(|q| q.max_m())));
+                sink.push(Line::new(
+                    label(run, i, "mean", f.name()),
+                    at(|q| q.sinkage_m),
+                ));
+                trim.push(Line::new(
+                    label(run, i, "trim", f.name()),
+                    s.rows
+                        .iter()
+                        .map(|r| (r.t_s, static_trim + r.extra_squat[k].trim_m))
+                        .collect(),
                 ));
             }
         }
@@ -131,8 +154,8 @@ pub fn vessel_figures(name: &str, runs: &[VesselRun]) -> Vec<Figure> {
         format!("{name}: squat"),
         "t (s)",
         vec![
-            panel("sinkage (m)", squat),
-            panel("trim T_aft - T_fwd (m)", lines(runs, t, |r| r.trim_m)),
+            panel("sinkage (m)", sink),
+            panel("trim T_aft - T_fwd, static + dynamic (m)", trim),
             panel("under-keel clearance (m)", lines(runs, t, |r| r.ukc_m)),
         ],
     ));
