@@ -184,18 +184,30 @@ pub fn summary_text(run: &VesselRun) -> String {
     ));
     for v in j["vessels"].as_array().into_iter().flatten() {
         let f = |k: &str| v[k].as_f64().unwrap_or(f64::NAN);
-        s.push_str(&format!(
-            "  {} ({}): max squat {:.3} m, min UKC {:.3} m, max bank Y {:.1} kN N {:.2} MN m, max ship-ship Y {:.1} kN N {:.2} MN m, max offset {:.1} m\n",
+        let mut line = format!(
+            "  {} ({}): max squat {:.3} m, min UKC {:.3} m",
             v["vessel"].as_str().unwrap_or(""),
             v["ship"].as_str().unwrap_or(""),
             f("max_squat_m"),
             f("min_ukc_m"),
-            f("max_bank_sway_n") / 1e3,
-            f("max_bank_yaw_nm") / 1e6,
-            f("max_ship_sway_n") / 1e3,
-            f("max_ship_yaw_nm") / 1e6,
-            f("max_offset_m"),
-        ));
+        );
+        if matches!(run.world.waterway, crate::water::Waterway::Channel(_)) {
+            line.push_str(&format!(
+                ", max bank Y {:.1} kN N {:.2} MN m, max offset {:.1} m",
+                f("max_bank_sway_n") / 1e3,
+                f("max_bank_yaw_nm") / 1e6,
+                f("max_offset_m"),
+            ));
+        }
+        if run.world.vessels.len() > 1 {
+            line.push_str(&format!(
+                ", max ship-ship Y {:.1} kN N {:.2} MN m",
+                f("max_ship_sway_n") / 1e3,
+                f("max_ship_yaw_nm") / 1e6,
+            ));
+        }
+        s.push_str(&line);
+        s.push('\n');
         if v["stranded"].as_bool() == Some(true) {
             s.push_str("    stranded on the bank (stopped at the first bank contact)\n");
         }
