@@ -1,24 +1,9 @@
 //! The binary, end to end: listings, templates, manoeuvres, the default run, and bad input
 //! (exit code 2, a message naming the file, the field and the fix, nothing written).
 
-use std::path::Path;
-use std::process::{Command, Output};
+mod common;
 
-fn narrows(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_narrows"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("the binary runs")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
+use common::{narrows, stderr, stdout};
 
 fn thesis_text() -> &'static str {
     narrows::ship::library::bundled_text("thesis").unwrap()

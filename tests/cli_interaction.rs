@@ -2,20 +2,11 @@
 //! against formulas.md's check values, the bundled thesis cases' outputs, and bad input (exit
 //! code 2, the file or flag, the field and the fix, nothing written).
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn narrows(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_narrows"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("the binary runs")
-}
+use std::path::PathBuf;
 
-fn text(b: &[u8]) -> String {
-    String::from_utf8_lossy(b).into_owned()
-}
+use common::{narrows, text};
 
 fn case(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))

@@ -178,12 +178,12 @@ fn encounter_narrative_and_symmetry() {
     for (a, b) in s1.rows.iter().zip(&s2.rows) {
         assert!((a.y_ships_n - b.y_ships_n).abs() <= 1e-6 * a.y_ships_n.abs() + 1e-3);
         assert!((a.n_ships_nm - b.n_ships_nm).abs() <= 1e-6 * a.n_ships_nm.abs() + 1e-3);
-        assert!((a.max_squat_m - b.max_squat_m).abs() < 1e-9);
+        assert!((a.squat_m - b.squat_m).abs() < 1e-9);
         assert!((a.heading_deg - 180.0 - b.heading_deg).abs() < 1e-6);
     }
     // The passing ship's blockage adds to the squat, most at midships.
     let (_, _, k0) = at(0.0);
-    assert!(s1.rows[k0].max_squat_m > 1.2 * s1.rows[0].max_squat_m);
+    assert!(s1.rows[k0].squat_m > 1.2 * s1.rows[0].squat_m);
 }
 
 /// Thesis 4.4.1: the overtaken ship is repelled, then attracted, then repelled; the overtaking
@@ -289,7 +289,7 @@ fn squat_with_static_trim() {
     let last = |r: &Vec<VesselRun>| r[0].series[0].rows.last().unwrap().clone();
     let (zero, plus, minus) = (last(&runs[0]), last(&runs[1]), last(&runs[2]));
     // Barrass at Cb = 0.70: level, the maximum squat is the sinkage.
-    assert!((zero.max_squat_m - zero.sinkage_m).abs() < 1e-9);
+    assert!((zero.squat_m - zero.sinkage_m).abs() < 1e-9);
     assert!(zero.trim_m.abs() < 1e-9);
     // Static trim carries into the total trim.
     assert!((plus.trim_m - 0.435).abs() < 1e-6 && (minus.trim_m + 0.435).abs() < 1e-6);
@@ -301,20 +301,13 @@ fn squat_with_static_trim() {
     let late = &rows[rows.len() - 100..];
     let spread = late
         .iter()
-        .map(|r| r.max_squat_m)
+        .map(|r| r.squat_m)
         .fold(f64::NEG_INFINITY, f64::max)
-        - late
-            .iter()
-            .map(|r| r.max_squat_m)
-            .fold(f64::INFINITY, f64::min);
+        - late.iter().map(|r| r.squat_m).fold(f64::INFINITY, f64::min);
     assert!(spread < 1e-3, "{spread}");
     // Barrass (B3) and Tuck/Hooft both near 0.1 m at 2 m/s (formulas.md 14.7: 0.112 m at 4 kn
     // for B3, 0.103 m for Hooft's maximum at 2 m/s).
-    assert!(
-        (zero.max_squat_m - 0.106).abs() < 0.01,
-        "{}",
-        zero.max_squat_m
-    );
+    assert!((zero.squat_m - 0.106).abs() < 0.01, "{}", zero.squat_m);
     let tuck = zero.extra_squat[0];
     assert!((tuck.max_m() - 0.103).abs() < 0.005, "{tuck:?}");
     // Tuck/Hooft trims by the head (T_aft - T_fwd < 0), as the thesis reports for this Cb,

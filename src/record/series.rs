@@ -3,23 +3,14 @@
 
 use crate::interaction::ship_ship::Kind;
 use crate::interaction::squat::{self, Formula, Squat};
-use crate::units::{deg, ms_to_kn, rps_to_rpm};
+use crate::manoeuvre::Sample;
 use crate::world::World;
 
-/// One record of one vessel.
+/// One record of one vessel: its track sample (state, actuators, maximum squat) and what it
+/// felt. A row reads as its sample too (`row.t_s`), through `Deref`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Row {
-    pub t_s: f64,
-    pub x_m: f64,
-    pub y_m: f64,
-    pub heading_deg: f64,
-    pub u_m_s: f64,
-    pub v_m_s: f64,
-    pub r_deg_s: f64,
-    pub speed_kn: f64,
-    pub rudder_deg: f64,
-    pub rudder_order_deg: f64,
-    pub rpm: f64,
+    pub kin: Sample,
     /// Quasi-steady hydrodynamic forces: hull, rudder and propeller (thesis "Xq, Yq, Nq").
     pub x_hydro_n: f64,
     pub y_hydro_n: f64,
@@ -38,13 +29,19 @@ pub struct Row {
     pub trim_m: f64,
     pub bow_squat_m: f64,
     pub stern_squat_m: f64,
-    pub max_squat_m: f64,
     pub ukc_m: f64,
     pub teff_m: f64,
     /// Offset from the channel centreline, m (0 in open water).
     pub offset_m: f64,
     /// The squat by each of the extra formulas (sinkage and dynamic trim).
     pub extra_squat: Vec<Squat>,
+}
+
+impl std::ops::Deref for Row {
+    type Target = Sample;
+    fn deref(&self) -> &Sample {
+        &self.kin
+    }
 }
 
 /// A vessel's rows.
@@ -70,7 +67,6 @@ impl Series {
     pub fn record(&mut self, world: &World, i: usize) {
         let v = &world.vessels[i];
         let f = &world.felt[i];
-        let [x, y, psi, u, vv, r] = v.state;
         let forces = v.forces();
         let hydro = |k: usize| forces.hull[k] + forces.rudder[k] + forces.propeller[k];
         let q = v.sensed.squat;
@@ -107,17 +103,7 @@ impl Series {
             })
             .collect();
         self.rows.push(Row {
-            t_s: world.time,
-            x_m: x,
-            y_m: y,
-            heading_deg: deg(psi),
-            u_m_s: u,
-            v_m_s: vv,
-            r_deg_s: deg(r),
-            speed_kn: ms_to_kn(v.speed()),
-            rudder_deg: deg(v.rudder),
-            rudder_order_deg: deg(v.rudder_order),
-            rpm: rps_to_rpm(v.rps),
+            kin: Sample::of(v),
             x_hydro_n: hydro(0),
             y_hydro_n: hydro(1),
             n_hydro_nm: hydro(2),
@@ -133,7 +119,6 @@ impl Series {
             trim_m: s.trim + q.trim_m,
             bow_squat_m: q.bow_m(),
             stern_squat_m: q.stern_m(),
-            max_squat_m: q.max_m(),
             ukc_m: f.ukc_m,
             teff_m: v.sensed.teff,
             offset_m: f.local.offset_m,
@@ -187,7 +172,7 @@ impl Series {
                 r.trim_m,
                 r.bow_squat_m,
                 r.stern_squat_m,
-                r.max_squat_m,
+                r.squat_m,
                 r.ukc_m,
                 r.teff_m,
                 r.offset_m,

@@ -117,7 +117,7 @@ pub fn vessel_figures(name: &str, runs: &[VesselRun]) -> Vec<Figure> {
             let static_trim = run.world.vessels[i].ship.trim;
             sink.push(Line::new(
                 label(run, i, "max", own),
-                s.rows.iter().map(|r| (r.t_s, r.max_squat_m)).collect(),
+                s.rows.iter().map(|r| (r.t_s, r.squat_m)).collect(),
             ));
             sink.push(Line::new(
                 label(run, i, "mean", own),

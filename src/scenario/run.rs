@@ -144,7 +144,7 @@ pub fn summary(run: &VesselRun) -> Value {
                     "x_m": r.x_m, "y_m": r.y_m, "heading_deg": r.heading_deg,
                     "speed_kn": r.speed_kn, "offset_m": r.offset_m,
                 })),
-                "max_squat_m": max_abs(s, |r| r.max_squat_m),
+                "max_squat_m": max_abs(s, |r| r.squat_m),
                 "max_sinkage_m": max_abs(s, |r| r.sinkage_m),
                 "min_ukc_m": s.rows.iter().map(|r| r.ukc_m).fold(f64::INFINITY, f64::min),
                 "max_bank_sway_n": max_abs(s, |r| r.y_bank_n),

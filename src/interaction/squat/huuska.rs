@@ -13,13 +13,7 @@
 use super::{BoxRange, Input, Quantity, Squat, blockage, icorels, range, split_max};
 use crate::validity::ValidityPolicy;
 
-const COMMON: [BoxRange; 5] = [
-    range(Quantity::BlockCoefficient, 0.6, 0.8),
-    range(Quantity::LOverB, 5.5, 8.5),
-    range(Quantity::BOverT, 2.19, 3.5),
-    range(Quantity::HOverT, 1.1, 2.0),
-    range(Quantity::Fnh, 0.0, 0.7),
-];
+const COMMON: [BoxRange; 5] = icorels::COMMON;
 pub const BOX_OPEN: &[BoxRange] = &COMMON;
 pub const BOX_CHANNEL: &[BoxRange] = &[
     COMMON[0],

@@ -11,7 +11,8 @@ use super::{BoxRange, Input, Quantity, Squat, range, split_max, tuck_f};
 use crate::validity::ValidityPolicy;
 
 pub const CS: f64 = 2.4;
-const COMMON: [BoxRange; 5] = [
+/// The rows ICORELS shares with Huuska (the same tank series).
+pub const COMMON: [BoxRange; 5] = [
     range(Quantity::BlockCoefficient, 0.6, 0.8),
     range(Quantity::LOverB, 5.5, 8.5),
     range(Quantity::BOverT, 2.19, 3.5),
