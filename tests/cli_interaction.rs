@@ -108,7 +108,7 @@ fn varyani_csv_matches_the_thesis_case() {
             "--xi",
             "-1:1:0.5",
             "--filter",
-            "h-over-t",
+            "h_over_t",
             "--csv",
         ],
         dir.path(),
@@ -458,6 +458,17 @@ fn bad_model_flags_exit_2() {
         ),
         (
             vec![
+                "manoeuvre",
+                "turning",
+                "--ship",
+                "thesis",
+                "--squat",
+                "barras",
+            ],
+            "--squat",
+        ),
+        (
+            vec![
                 "interaction",
                 "varyani",
                 "--case",
@@ -514,6 +525,8 @@ fn bad_model_flags_exit_2() {
         let o = narrows(&args, dir.path());
         let err = text(&o.stderr);
         assert_eq!(o.status.code(), Some(2), "{flag}: {err}");
-        assert!(err.contains(flag) && err.contains("fix:"), "{flag}: {err}");
+        // Our checks give a fix; clap's own (an unknown value) lists the possible values.
+        let fix = err.contains("fix:") || err.contains("possible values");
+        assert!(err.contains(flag) && fix, "{flag}: {err}");
     }
 }

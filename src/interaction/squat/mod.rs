@@ -44,6 +44,7 @@ use crate::validity::ValidityPolicy;
     Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize, clap::ValueEnum,
 )]
 #[serde(rename_all = "snake_case")]
+#[value(rename_all = "snake_case")]
 pub enum Formula {
     /// Barrass (1979), PIANC form B1: Cb S2^(2/3) Vk^2.08 / 30.
     #[value(name = "barrass_1979")]

@@ -55,6 +55,7 @@ use crate::validity::ValidityPolicy;
 /// E1: the overtaking velocity factors.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "snake_case")]
+#[value(rename_all = "snake_case")]
 pub enum VelocityFactor {
     /// Fv1 = Fv2 = V1/V2 - 1: 1 at the standard ratio 2.0.
     #[default]
@@ -66,6 +67,7 @@ pub enum VelocityFactor {
 /// E2: the encounter separation factor.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "snake_case")]
+#[value(rename_all = "snake_case")]
 pub enum EncounterSeparation {
     /// [2 Sp/L]^-1.25, as printed (standard Sp/L = 0.5).
     #[default]
@@ -77,6 +79,7 @@ pub enum EncounterSeparation {
 /// E5: which filter A(xi') applies.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "snake_case")]
+#[value(rename_all = "snake_case")]
 pub enum FilterChoice {
     /// The product of the filters of every off-standard parameter.
     #[default]
@@ -90,6 +93,7 @@ pub enum FilterChoice {
 /// C3: the stagger argument of the overtaking ship's formulas.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "snake_case")]
+#[value(rename_all = "snake_case")]
 pub enum OvertakingStagger {
     /// xi'_1 = -xi': the thesis's narrative for ship 1.
     #[default]
