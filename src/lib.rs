@@ -7,6 +7,7 @@
 //! [`scenario`] (scenario files), [`record`] (tabular outputs).
 
 pub mod error;
+pub mod fairway;
 pub mod helm;
 pub mod interaction;
 pub mod manoeuvre;

@@ -1,0 +1,158 @@
+//! Routes: shortest paths on the fairway graph (petgraph's Dijkstra), by distance or by time at
+//! each leg's speed limit. A one-way leg can be sailed from its `from` node to its `to` node
+//! only. A route is a sequence of legs, each with its direction, and a lane offset: ships keep
+//! to starboard of the centreline.
+//!
+//! Choice: the lane offset on a two-way leg is a quarter of its bottom width to starboard (the
+//! middle of the starboard half); on a one-way leg it is 0 (the centreline).
+
+use petgraph::algo::dijkstra;
+use petgraph::graph::{DiGraph, NodeIndex};
+use petgraph::visit::EdgeRef;
+
+use super::{Fairway, Traffic};
+use crate::error::InputError;
+use crate::units::kn_to_ms;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Cost {
+    #[default]
+    Distance,
+    /// Time at each leg's speed limit (legs without one at [`DEFAULT_SPEED_KN`]).
+    Time,
+}
+
+/// The speed assumed on a leg without a limit, for time-shortest routes, kn.
+pub const DEFAULT_SPEED_KN: f64 = 12.0;
+
+/// One leg of a route, sailed forward (from -> to) or backward.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RouteLeg {
+    pub leg: usize,
+    pub forward: bool,
+    /// Offset to starboard of the centreline, m.
+    pub lane_offset_m: f64,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Route {
+    pub legs: Vec<RouteLeg>,
+    pub length_m: f64,
+}
+
+fn leg_cost(f: &Fairway, i: usize, cost: Cost) -> f64 {
+    let l = &f.legs[i];
+    match cost {
+        Cost::Distance => l.length_m(),
+        Cost::Time => l.length_m() / kn_to_ms(l.speed_limit_kn.unwrap_or(DEFAULT_SPEED_KN)),
+    }
+}
+
+/// The lane offset of a leg (see the module's choice).
+pub fn lane_offset_m(f: &Fairway, leg: usize) -> f64 {
+    let l = &f.legs[leg];
+    match l.traffic {
+        Traffic::OneWay => 0.0,
+        _ => 0.25 * l.bottom_width_m,
+    }
+}
+
+/// The shortest route from node `from` to node `to`; an error names both when there is none.
+pub fn shortest(f: &Fairway, from: &str, to: &str, cost: Cost) -> Result<Route, InputError> {
+    let node = |id: &str, field: &str| {
+        f.node(id).ok_or_else(|| {
+            InputError::new(
+                &f.source,
+                field,
+                format!("'{id}' is not a node of fairway '{}'", f.name),
+                format!(
+                    "use one of: {}",
+                    f.nodes
+                        .iter()
+                        .map(|n| n.id.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            )
+        })
+    };
+    let (a, b) = (node(from, "route.from")?, node(to, "route.to")?);
+    let mut g = DiGraph::<usize, (usize, bool, f64)>::new();
+    let ix: Vec<NodeIndex> = (0..f.nodes.len()).map(|i| g.add_node(i)).collect();
+    for (i, l) in f.legs.iter().enumerate() {
+        let c = leg_cost(f, i, cost);
+        g.add_edge(ix[l.from], ix[l.to], (i, true, c));
+        if l.traffic != Traffic::OneWay {
+            g.add_edge(ix[l.to], ix[l.from], (i, false, c));
+        }
+    }
+    let dist = dijkstra(&g, ix[a], Some(ix[b]), |e| e.weight().2);
+    if !dist.contains_key(&ix[b]) {
+        return Err(InputError::new(
+            &f.source,
+            "route.to",
+            format!(
+                "'{to}' cannot be reached from '{from}' (no chain of legs joins them{})",
+                if f.legs.iter().any(|l| l.traffic == Traffic::OneWay) {
+                    ", one-way legs counted one way"
+                } else {
+                    ""
+                }
+            ),
+            "add the missing leg, or choose nodes that are joined",
+        ));
+    }
+    // Walk back from the destination along edges that keep the Dijkstra distances.
+    let mut legs = Vec::new();
+    let mut at = ix[b];
+    while at != ix[a] {
+        let here = dist[&at];
+        let e = g
+            .edges_directed(at, petgraph::Direction::Incoming)
+            .filter(|e| dist.contains_key(&e.source()))
+            .min_by(|x, y| {
+                let ex = (dist[&x.source()] + x.weight().2 - here).abs();
+                let ey = (dist[&y.source()] + y.weight().2 - here).abs();
+                ex.total_cmp(&ey).then(x.weight().0.cmp(&y.weight().0))
+            })
+            .expect("a reached node has a predecessor");
+        let (leg, forward, _) = *e.weight();
+        legs.push(RouteLeg {
+            leg,
+            forward,
+            lane_offset_m: lane_offset_m(f, leg),
+        });
+        at = e.source();
+    }
+    legs.reverse();
+    let length_m = legs.iter().map(|r| f.legs[r.leg].length_m()).sum();
+    Ok(Route { legs, length_m })
+}
+
+impl Route {
+    /// The route's track as points [north, east]: each leg's centreline in the direction
+    /// sailed, offset to starboard by its lane offset (by the segment normal; at a vertex, the
+    /// two offset segments' ends are joined).
+    pub fn track(&self, f: &Fairway) -> Vec<[f64; 2]> {
+        let mut out: Vec<[f64; 2]> = Vec::new();
+        for r in &self.legs {
+            let mut line = f.legs[r.leg].centreline.clone();
+            if !r.forward {
+                line.reverse();
+            }
+            for w in line.windows(2) {
+                let (dx, dy) = (w[1][0] - w[0][0], w[1][1] - w[0][1]);
+                let l = (dx * dx + dy * dy).sqrt();
+                let right = [-dy / l * r.lane_offset_m, dx / l * r.lane_offset_m];
+                for p in [w[0], w[1]] {
+                    let q = [p[0] + right[0], p[1] + right[1]];
+                    if out.last().is_none_or(|o| super::dist(*o, q) > 1e-6) {
+                        out.push(q);
+                    }
+                }
+            }
+        }
+        out
+    }
+}

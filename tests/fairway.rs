@@ -1,0 +1,394 @@
+//! Fairway files and what a vessel sees of the water, on analytic geometry: a straight channel,
+//! a 90 deg bend, a T-junction and a depth step, against hand-computed distances, sides and
+//! blockage; the same fairway in TOML and in GeoJSON; routes; bad input.
+
+use std::f64::consts::{FRAC_PI_2, PI};
+
+use narrows::fairway::geometry::Geometry;
+use narrows::fairway::route::{Cost, shortest};
+use narrows::fairway::{Fairway, geojson_file, toml_file};
+use narrows::interaction::squat::Section;
+
+fn toml(text: &str) -> Fairway {
+    toml_file::parse(text, "test.toml").unwrap()
+}
+
+const STRAIGHT: &str = r#"
+[fairway]
+name = "straight"
+[[node]]
+id = "s"
+kind = "entrance"
+x_m = 0.0
+y_m = 0.0
+[[node]]
+id = "n"
+kind = "entrance"
+x_m = 2000.0
+y_m = 0.0
+[[leg]]
+id = "L"
+from = "s"
+to = "n"
+bottom_width_m = 160.0
+depth_m = 10.44
+bank_left = { kind = "quay" }
+bank_right = { kind = "quay" }
+"#;
+
+/// Thesis Table 4.3 in a straight channel: 25 m off the centreline toward one bank.
+#[test]
+fn straight_channel() {
+    let f = toml(STRAIGHT);
+    let g = Geometry::new(&f);
+    // 25 m west of the centreline, heading north: the west bank is to port, 55 m off.
+    let w = g.sense([1000.0, -25.0], 0.0).unwrap();
+    let (p, s) = (w.port.unwrap(), w.starboard.unwrap());
+    assert!((p.distance_to_toe_m - 55.0).abs() < 1e-9, "{p:?}");
+    assert!((s.distance_to_toe_m - 105.0).abs() < 1e-9, "{s:?}");
+    assert_eq!((p.slope, s.slope), (0.0, 0.0));
+    assert!((w.offset_m + 25.0).abs() < 1e-9 && (w.station_m - 1000.0).abs() < 1e-9);
+    assert_eq!(w.depth_m, 10.44);
+    assert_eq!(w.half_width_m, 80.0);
+    assert!(w.navigable && w.leg_heading.abs() < 1e-12);
+    assert_eq!(
+        w.section,
+        Section::Channel {
+            area_m2: 160.0 * 10.44,
+            top_width_m: 160.0
+        }
+    );
+    // Heading south, the sides swap.
+    let w = g.sense([1000.0, -25.0], PI).unwrap();
+    assert!((w.port.unwrap().distance_to_toe_m - 105.0).abs() < 1e-9);
+    assert!((w.starboard.unwrap().distance_to_toe_m - 55.0).abs() < 1e-9);
+    // Outside the toe lines: not navigable. Past the entrance: no bank across the end.
+    assert!(!g.sense([1000.0, -90.0], 0.0).unwrap().navigable);
+    let end = g.sense([1990.0, 0.0], 0.0).unwrap();
+    assert!((end.port.unwrap().distance_to_toe_m - 80.0).abs() < 1e-9);
+}
+
+/// A sloped channel's cross-section and blockage: S = B T / (H (W + k H)).
+#[test]
+fn sloped_section_blockage() {
+    let f = toml(&STRAIGHT.replace("{ kind = \"quay\" }", "{ kind = \"sloped\", slope = 3.0 }"));
+    let w = Geometry::new(&f).sense([500.0, 0.0], 0.0).unwrap();
+    let h = 10.44;
+    let area = h * (160.0 + 3.0 * h);
+    assert_eq!(
+        w.section,
+        Section::Channel {
+            area_m2: area,
+            top_width_m: 160.0 + 6.0 * h
+        }
+    );
+    // The thesis ship: 226.2 m^2 over 10.44 (160 + 31.32) = 1997.4 m^2.
+    let blockage = 26.0 * 8.7 / area;
+    assert!((blockage - 0.11325).abs() < 1e-5, "{blockage}");
+    assert_eq!(w.port.unwrap().slope, 3.0);
+}
+
+const BEND: &str = r#"
+[fairway]
+name = "bend"
+[[node]]
+id = "a"
+kind = "berth"
+x_m = 0.0
+y_m = 0.0
+[[node]]
+id = "b"
+kind = "berth"
+x_m = 1000.0
+y_m = 1000.0
+[[leg]]
+id = "L"
+from = "a"
+to = "b"
+points = [[1000.0, 0.0]]
+bottom_width_m = 100.0
+depth_m = 12.0
+"#;
+
+/// North 1000 m, then a 90 deg turn to the east: the inner bank has a corner at (950, 50),
+/// the outer bank an arc of radius 50 about the vertex; no gap, no bank inside the water.
+#[test]
+fn ninety_degree_bend() {
+    let g = Geometry::new(&toml(BEND));
+    // Short of the bend on the centreline, heading north.
+    let w = g.sense([980.0, 0.0], 0.0).unwrap();
+    assert!(
+        (w.port.unwrap().distance_to_toe_m - 50.0).abs() < 1e-6,
+        "{w:?}"
+    );
+    let inner = (30.0f64 * 30.0 + 50.0 * 50.0).sqrt();
+    assert!(
+        (w.starboard.unwrap().distance_to_toe_m - inner).abs() < 1e-6,
+        "{w:?}"
+    );
+    // In the outer corner, 45 m from the vertex: navigable, the arc 5 m away (to within the
+    // chord's sagitta, 50 (1 - cos(pi/64)) = 0.06 m).
+    let d = 45.0 / 2f64.sqrt();
+    let w = g.sense([1000.0 + d, -d], FRAC_PI_2 / 2.0).unwrap();
+    assert!(w.navigable);
+    let near = w.port.unwrap().distance_to_toe_m;
+    assert!((near - 5.0).abs() < 0.07, "{near}");
+    // No bank lies inside the water: every piece is at least a radius from every centreline
+    // point (sampled).
+    let to_segment = |p: [f64; 2], a: [f64; 2], b: [f64; 2]| {
+        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+        let t = (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / (dx * dx + dy * dy)).clamp(0.0, 1.0);
+        ((p[0] - a[0] - t * dx).powi(2) + (p[1] - a[1] - t * dy).powi(2)).sqrt()
+    };
+    for b in &g.banks {
+        let m = [0.5 * (b.a[0] + b.b[0]), 0.5 * (b.a[1] + b.b[1])];
+        let d = to_segment(m, [0.0, 0.0], [1000.0, 0.0]).min(to_segment(
+            m,
+            [1000.0, 0.0],
+            [1000.0, 1000.0],
+        ));
+        // Chord midpoints of the arcs sit inside their circle by the sagitta (0.06 m).
+        assert!(d > 49.9, "{b:?}");
+    }
+    // After the bend, heading east: the outer (north) bank to port.
+    let w = g.sense([1000.0, 500.0], FRAC_PI_2).unwrap();
+    assert!((w.port.unwrap().distance_to_toe_m - 50.0).abs() < 1e-6);
+    assert!((w.station_m - 1500.0).abs() < 1e-6);
+}
+
+const TEE: &str = r#"
+[fairway]
+name = "tee"
+[[node]]
+id = "s"
+kind = "entrance"
+x_m = 0.0
+y_m = 0.0
+[[node]]
+id = "j"
+kind = "junction"
+x_m = 1000.0
+y_m = 0.0
+[[node]]
+id = "n"
+kind = "entrance"
+x_m = 2000.0
+y_m = 0.0
+[[node]]
+id = "e"
+kind = "berth"
+x_m = 1000.0
+y_m = 800.0
+[[leg]]
+id = "south"
+from = "s"
+to = "j"
+bottom_width_m = 200.0
+depth_m = 14.0
+[[leg]]
+id = "north"
+from = "j"
+to = "n"
+bottom_width_m = 200.0
+depth_m = 8.0
+[[leg]]
+id = "branch"
+from = "j"
+to = "e"
+bottom_width_m = 120.0
+depth_m = 12.0
+"#;
+
+/// A branch joins from the east: no bank across its mouth; the depth steps at the junction.
+#[test]
+fn t_junction_and_depth_step() {
+    let f = toml(TEE);
+    let g = Geometry::new(&f);
+    // At the junction, 90 m east of the main centreline, heading north: the main channel's
+    // east toe line (10 m away) is open into the branch; the nearest starboard bank is a
+    // corner of the branch mouth, at (940, 100) or (1060, 100).
+    let w = g.sense([1000.0, 90.0], 0.0).unwrap();
+    let corner = (60.0f64 * 60.0 + 10.0 * 10.0).sqrt();
+    assert!(
+        (w.starboard.unwrap().distance_to_toe_m - corner).abs() < 1e-6,
+        "{w:?}"
+    );
+    // Away from the branch the toe line is there: 10 m.
+    let w = g.sense([500.0, 90.0], 0.0).unwrap();
+    assert!((w.starboard.unwrap().distance_to_toe_m - 10.0).abs() < 1e-6);
+    // The depth steps from 14 m to 8 m at the junction.
+    assert_eq!(g.sense([900.0, 0.0], 0.0).unwrap().depth_m, 14.0);
+    assert_eq!(g.sense([1100.0, 0.0], 0.0).unwrap().depth_m, 8.0);
+    assert_eq!(g.sense([1000.0, 400.0], 0.0).unwrap().depth_m, 12.0);
+    // The berth at the branch's end is closed by its bank: 60 m ahead of its centre... from
+    // 20 m short of the end, heading east, the end arc is 20 m + 60 m ahead on the centreline:
+    // the nearest bank is the toe line to each side, 60 m.
+    let w = g.sense([1000.0, 780.0], FRAC_PI_2).unwrap();
+    assert!((w.port.unwrap().distance_to_toe_m - 60.0).abs() < 1e-6);
+    // Routes: s to e is south + branch, 1800 m; n to s, 2000 m.
+    let r = shortest(&f, "s", "e", Cost::Distance).unwrap();
+    let ids: Vec<&str> = r.legs.iter().map(|l| f.legs[l.leg].id.as_str()).collect();
+    assert_eq!(ids, ["south", "branch"]);
+    assert!((r.length_m - 1800.0).abs() < 1e-9);
+    assert!(r.legs.iter().all(|l| l.forward));
+    let back = shortest(&f, "e", "s", Cost::Time).unwrap();
+    assert!(back.legs.iter().all(|l| !l.forward));
+    // Keep to starboard: the track northbound on "south" is offset 50 m east (a quarter of
+    // the 200 m width).
+    let t = shortest(&f, "s", "n", Cost::Distance).unwrap().track(&f);
+    assert!((t[0][1] - 50.0).abs() < 1e-9, "{t:?}");
+}
+
+/// A destination that cannot be reached, and one-way legs.
+#[test]
+fn unreachable_destination() {
+    let text = TEE.replace(
+        "id = \"branch\"\nfrom = \"j\"\nto = \"e\"",
+        "id = \"branch\"\nfrom = \"j\"\nto = \"e\"\ntraffic = \"one_way\"",
+    );
+    let f = toml(&text);
+    assert!(shortest(&f, "s", "e", Cost::Distance).is_ok());
+    let e = shortest(&f, "e", "s", Cost::Distance).unwrap_err();
+    assert!(e.to_string().contains("cannot be reached"), "{e}");
+    let e = shortest(&f, "s", "nowhere", Cost::Distance).unwrap_err();
+    assert!(
+        e.to_string().contains("'nowhere'") && e.fix.contains("s, j, n, e"),
+        "{e}"
+    );
+}
+
+/// The tee in GeoJSON, metric and lon/lat, gives the same answers as in TOML.
+#[test]
+fn toml_and_geojson_agree() {
+    let f = toml(TEE);
+    let origin = narrows::fairway::projection::Geodetic {
+        lat_deg: 54.3,
+        lon_deg: 10.1,
+    };
+    let features = |lonlat: bool| {
+        let pos = |p: [f64; 2]| {
+            if lonlat {
+                let g = origin.to_geodetic(p);
+                format!("[{:.12}, {:.12}]", g.lon_deg, g.lat_deg)
+            } else {
+                format!("[{}, {}]", p[1], p[0])
+            }
+        };
+        let mut v = Vec::new();
+        for n in &f.nodes {
+            let kind = serde_json::to_value(n.kind).unwrap();
+            v.push(format!(
+                r#"{{"type":"Feature","geometry":{{"type":"Point","coordinates":{}}},"properties":{{"id":"{}","kind":{kind}}}}}"#,
+                pos(n.position),
+                n.id
+            ));
+        }
+        for l in &f.legs {
+            let line: Vec<String> = l.centreline.iter().map(|p| pos(*p)).collect();
+            v.push(format!(
+                r#"{{"type":"Feature","geometry":{{"type":"LineString","coordinates":[{}]}},"properties":{{"id":"{}","from":"{}","to":"{}","bottom_width_m":{},"depth_m":{},"fid":7}}}}"#,
+                line.join(","),
+                l.id,
+                f.nodes[l.from].id,
+                f.nodes[l.to].id,
+                l.bottom_width_m,
+                l.depth_m
+            ));
+        }
+        let members = if lonlat {
+            r#""origin":{"lat_deg":54.3,"lon_deg":10.1}"#.to_string()
+        } else {
+            r#""coordinates":"metric""#.to_string()
+        };
+        format!(
+            r#"{{"type":"FeatureCollection","name":"tee",{members},"features":[{}]}}"#,
+            v.join(",")
+        )
+    };
+    let g0 = Geometry::new(&f);
+    for lonlat in [false, true] {
+        let gj = geojson_file::parse(&features(lonlat), "tee.geojson").unwrap();
+        let g1 = Geometry::new(&gj);
+        let tol = if lonlat { 1e-4 } else { 1e-9 };
+        for (p, psi) in [
+            ([1000.0, 90.0], 0.0),
+            ([500.0, -30.0], 1.0),
+            ([1000.0, 500.0], FRAC_PI_2),
+            ([1500.0, 20.0], PI),
+        ] {
+            let (a, b) = (g0.sense(p, psi).unwrap(), g1.sense(p, psi).unwrap());
+            assert_eq!(a.leg, b.leg);
+            assert_eq!(a.depth_m, b.depth_m);
+            assert!((a.offset_m - b.offset_m).abs() < tol, "{lonlat} {p:?}");
+            for (x, y) in [(a.port, b.port), (a.starboard, b.starboard)] {
+                let (x, y) = (x.unwrap(), y.unwrap());
+                assert!((x.distance_to_toe_m - y.distance_to_toe_m).abs() < tol);
+            }
+        }
+    }
+}
+
+fn bad(text: &str, field: &str, problem: &str) {
+    let e = toml_file::parse(text, "bad.toml").unwrap_err();
+    assert!(
+        e.source == "bad.toml" && e.field.contains(field),
+        "{field}: {e}"
+    );
+    assert!(e.problem.contains(problem), "{problem}: {e}");
+    assert!(!e.fix.is_empty());
+}
+
+#[test]
+fn bad_fairways() {
+    bad(
+        &STRAIGHT.replace("to = \"n\"", "to = \"north\""),
+        "leg[0].to",
+        "unknown node 'north'",
+    );
+    bad(
+        &STRAIGHT.replace("x_m = 2000.0", "x_m = 0.4"),
+        "node[1]",
+        "the same place twice",
+    );
+    bad(
+        &STRAIGHT.replace("depth_m = 10.44", "depth_m = 0.0"),
+        "leg[0].depth_m",
+        "not above zero",
+    );
+    bad(
+        &STRAIGHT.replace("depth_m = 10.44", "depth_m = -4.0"),
+        "leg[0].depth_m",
+        "not above zero",
+    );
+    // A hairpin: 200 m wide, turning back after 50 m.
+    bad(
+        &BEND
+            .replace(
+                "points = [[1000.0, 0.0]]",
+                "points = [[1000.0, 0.0], [1000.0, 50.0], [0.0, 50.0], [0.0, 1000.0]]",
+            )
+            .replace("bottom_width_m = 100.0", "bottom_width_m = 200.0"),
+        "leg[0]",
+        "crosses itself",
+    );
+    bad(
+        &STRAIGHT.replace("kind = \"entrance\"", "kind = \"harbour\""),
+        "node",
+        "unknown variant",
+    );
+    bad(
+        &STRAIGHT.replace("depth_m = 10.44", "depth_m = 10.44\ncolour = 1"),
+        "colour",
+        "unknown field",
+    );
+    // GeoJSON: a polygon is neither a node nor a leg.
+    let poly = r#"{"type":"FeatureCollection","coordinates":"metric","features":[{"type":"Feature","geometry":{"type":"Polygon","coordinates":[[[0,0],[1,0],[1,1],[0,0]]]},"properties":{"id":"x"}}]}"#;
+    let e = geojson_file::parse(poly, "bad.geojson").unwrap_err();
+    assert!(
+        e.field == "features[0]" && e.problem.contains("Polygon"),
+        "{e}"
+    );
+    let no_origin = r#"{"type":"FeatureCollection","features":[]}"#;
+    let e = geojson_file::parse(no_origin, "bad.geojson").unwrap_err();
+    assert_eq!(e.field, "origin");
+}
