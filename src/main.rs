@@ -59,6 +59,8 @@ enum Command {
     /// The interaction models alone.
     #[command(subcommand)]
     Interaction(cmd::models::InteractionCmd),
+    /// Validate a fairway file; list its legs and nodes, draw it, find a route.
+    Fairway(cmd::fairway::FairwayArgs),
 }
 
 #[derive(clap::Args)]
@@ -134,6 +136,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             no_figures,
         } => cmd::run::run_scenario(scenario, out, json, !no_figures),
         Command::Squat(a) => cmd::models::squat_cmd(a),
+        Command::Fairway(a) => cmd::fairway::fairway_cmd(a),
         Command::Interaction(cmd::models::InteractionCmd::Varyani(a)) => {
             cmd::models::varyani_cmd(a)
         }

@@ -392,3 +392,27 @@ fn bad_fairways() {
     let e = geojson_file::parse(no_origin, "bad.geojson").unwrap_err();
     assert_eq!(e.field, "origin");
 }
+
+/// Every bundled fairway loads, and its geometry answers on its own centrelines.
+#[test]
+fn bundled_fairways_load() {
+    let root = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fairways");
+    for (path, legs, depth) in [
+        ("thesis-channel/fairway.toml", 1, (10.44, 10.44)),
+        ("kiel-canal/fairway.toml", 5, (11.0, 11.0)),
+        ("harbour/fairway.geojson", 7, (12.0, 16.0)),
+    ] {
+        let f = Fairway::load(&root.join(path)).unwrap();
+        assert_eq!(f.legs.len(), legs, "{path}");
+        assert_eq!(f.depth_range_m(), depth, "{path}");
+        let g = Geometry::new(&f);
+        for (i, l) in f.legs.iter().enumerate() {
+            for w in l.centreline.windows(2) {
+                let m = [0.5 * (w[0][0] + w[1][0]), 0.5 * (w[0][1] + w[1][1])];
+                let at = g.sense(m, 0.0).unwrap();
+                assert!(at.navigable && at.offset_m.abs() < 1e-6, "{path} {}", l.id);
+                assert_eq!(at.leg, i);
+            }
+        }
+    }
+}

@@ -1,4 +1,5 @@
 //! The subcommands of the binary, each a thin layer over the library.
 
+pub mod fairway;
 pub mod models;
 pub mod run;

@@ -210,6 +210,23 @@ pub fn render(fig: &Figure, dir: &Path) -> Result<Vec<PathBuf>> {
     Ok(vec![png, svg])
 }
 
+/// Draw a figure as one SVG file at `path` (written under a temporary name, then renamed).
+pub fn render_svg(fig: &Figure, path: &Path) -> Result<()> {
+    register_font();
+    let mut text = String::new();
+    draw(
+        SVGBackend::with_string(&mut text, size(fig)).into_drawing_area(),
+        fig,
+    )
+    .map_err(|m| {
+        Error::io(
+            format!("drawing {}", path.display()),
+            std::io::Error::other(m),
+        )
+    })?;
+    write_atomic(path, text.as_bytes())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
