@@ -126,13 +126,12 @@ fn ninety_degree_bend() {
         (w.starboard.unwrap().distance_to_toe_m - inner).abs() < 1e-6,
         "{w:?}"
     );
-    // In the outer corner, 45 m from the vertex: navigable, the arc 5 m away (to within the
-    // chord's sagitta, 50 (1 - cos(pi/64)) = 0.06 m).
+    // In the outer corner, 45 m from the vertex: navigable, the arc 5 m away.
     let d = 45.0 / 2f64.sqrt();
     let w = g.sense([1000.0 + d, -d], FRAC_PI_2 / 2.0).unwrap();
     assert!(w.navigable);
     let near = w.port.unwrap().distance_to_toe_m;
-    assert!((near - 5.0).abs() < 0.07, "{near}");
+    assert!((near - 5.0).abs() < 1e-6, "{near}");
     // No bank lies inside the water: every piece is at least a radius from every centreline
     // point (sampled).
     let to_segment = |p: [f64; 2], a: [f64; 2], b: [f64; 2]| {
@@ -141,14 +140,14 @@ fn ninety_degree_bend() {
         ((p[0] - a[0] - t * dx).powi(2) + (p[1] - a[1] - t * dy).powi(2)).sqrt()
     };
     for b in &g.banks {
-        let m = [0.5 * (b.a[0] + b.b[0]), 0.5 * (b.a[1] + b.b[1])];
-        let d = to_segment(m, [0.0, 0.0], [1000.0, 0.0]).min(to_segment(
-            m,
-            [1000.0, 0.0],
-            [1000.0, 1000.0],
-        ));
-        // Chord midpoints of the arcs sit inside their circle by the sagitta (0.06 m).
-        assert!(d > 49.9, "{b:?}");
+        for m in b.polyline() {
+            let d = to_segment(m, [0.0, 0.0], [1000.0, 0.0]).min(to_segment(
+                m,
+                [1000.0, 0.0],
+                [1000.0, 1000.0],
+            ));
+            assert!(d > 50.0 - 1e-6, "{b:?}");
+        }
     }
     // After the bend, heading east: the outer (north) bank to port.
     let w = g.sense([1000.0, 500.0], FRAC_PI_2).unwrap();

@@ -66,7 +66,7 @@ pub fn fairway_cmd(a: FairwayArgs) -> Result<()> {
             })
             .collect();
         for b in &g.banks {
-            let mut l = Line::new("", vec![(b.a[1], b.a[0]), (b.b[1], b.b[0])]);
+            let mut l = Line::new("", b.polyline().iter().map(|q| (q[1], q[0])).collect());
             l.black = true;
             lines.push(l);
         }

@@ -22,8 +22,7 @@
 
 use parry2d_f64::bounding_volume::Aabb;
 use parry2d_f64::math::Vector;
-use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy};
-use parry2d_f64::query::PointQuery;
+use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy, TraversalAction};
 
 use super::{Bank, Fairway, Leg, NodeKind, dist};
 use crate::interaction::bank::Side;
@@ -34,12 +33,13 @@ pub const CORRIDOR_RANGE_M: f64 = 5_000.0;
 /// Banks are seen this far, m (Norrbin's force at 500 m from a 30 m beam is 1/25 of its
 /// value at 20 m, and falls on).
 pub const BANK_RANGE_M: f64 = 500.0;
-/// Bank pieces are at most this long, m (they are cut exactly; this only keeps the index's
-/// boxes small).
-const PIECE_M: f64 = 50.0;
-/// Segments per full circle at a corridor's end (a chord is within 0.5 % of the radius of
-/// its arc).
-const CIRCLE_PIECES: usize = 64;
+/// Bank pieces are at most this long, m (they are cut exactly; this bounds the index's boxes
+/// on long reaches: measured on the bundled harbour, 1000 m pieces query in 174 ns, 500 m in
+/// 237 ns and 150 m in 373 ns, because fewer, longer pieces prune faster there).
+const PIECE_M: f64 = 1000.0;
+/// Samples per half circle when finding which arcs of a corridor's end circle are banks; the
+/// ends of each arc are then found by bisection.
+const ARC_SAMPLES: usize = 180;
 /// A point is inside a corridor when nearer its centreline than (1 - this) of its radius: the
 /// corridors' own boundaries (and those of collinear neighbours) do not count.
 const INSIDE_TOLERANCE: f64 = 1e-9;
@@ -54,6 +54,11 @@ struct Corridor {
     leg: usize,
     /// Distance along the leg at `a`, m.
     station0: f64,
+    /// The direction, rad from north.
+    heading: f64,
+    /// The bank pieces made from this corridor (a range of `Geometry::banks`): the usual
+    /// nearest ones, tried first so that the search prunes early.
+    own: (u32, u32),
 }
 
 impl Corridor {
@@ -67,6 +72,18 @@ impl Corridor {
         let off = -px * self.d[1] + py * self.d[0];
         (((p[0] - qx).powi(2) + (p[1] - qy).powi(2)).sqrt(), t, off)
     }
+    /// As [`Self::project`], with the squared distance.
+    #[inline]
+    fn project2(&self, p: [f64; 2]) -> (f64, f64, f64) {
+        let (px, py) = (p[0] - self.a[0], p[1] - self.a[1]);
+        let t = (px * self.d[0] + py * self.d[1]).clamp(0.0, self.len);
+        let (qx, qy) = (
+            self.a[0] + t * self.d[0] - p[0],
+            self.a[1] + t * self.d[1] - p[1],
+        );
+        (qx * qx + qy * qy, t, -px * self.d[1] + py * self.d[0])
+    }
+
     fn aabb(&self, pad: f64) -> Aabb {
         let b = [
             self.a[0] + self.len * self.d[0],
@@ -79,14 +96,99 @@ impl Corridor {
     }
 }
 
-/// A piece of bank: a short segment of the water's boundary.
+/// The shape of a piece of bank: a straight toe line, or an arc of a corridor's end circle
+/// (from angle `from` through `sweep` > 0, rad, in the (north, east) plane).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Shape {
+    Segment {
+        a: [f64; 2],
+        b: [f64; 2],
+    },
+    /// `sweep` is at most pi; `u0` and `u1` are the unit vectors to the arc's ends.
+    Arc {
+        centre: [f64; 2],
+        r: f64,
+        from: f64,
+        sweep: f64,
+        u0: [f64; 2],
+        u1: [f64; 2],
+    },
+}
+
+/// A piece of bank: part of the water's boundary.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BankPiece {
-    pub a: [f64; 2],
-    pub b: [f64; 2],
+    pub shape: Shape,
     pub leg: usize,
     /// Slope k of the bank (0: a quay).
     pub slope: f64,
+}
+
+impl BankPiece {
+    /// The point of the piece nearest to `p`.
+    #[inline]
+    pub fn closest(&self, p: [f64; 2]) -> [f64; 2] {
+        match self.shape {
+            Shape::Segment { a, b } => closest_on_segment(p, a, b),
+            Shape::Arc {
+                centre, r, u0, u1, ..
+            } => {
+                // Within the arc (sweep <= pi) when the direction to p lies between its ends.
+                let v = [p[0] - centre[0], p[1] - centre[1]];
+                let cross = |a: [f64; 2], b: [f64; 2]| a[0] * b[1] - a[1] * b[0];
+                let n = (v[0] * v[0] + v[1] * v[1]).sqrt();
+                if n > 0.0 && cross(u0, v) >= 0.0 && cross(v, u1) >= 0.0 {
+                    [centre[0] + r * v[0] / n, centre[1] + r * v[1] / n]
+                } else {
+                    let e0 = [centre[0] + r * u0[0], centre[1] + r * u0[1]];
+                    let e1 = [centre[0] + r * u1[0], centre[1] + r * u1[1]];
+                    if dist(p, e0) <= dist(p, e1) { e0 } else { e1 }
+                }
+            }
+        }
+    }
+
+    /// The piece as a polyline (arcs every 5 deg or less), for drawing.
+    pub fn polyline(&self) -> Vec<[f64; 2]> {
+        match self.shape {
+            Shape::Segment { a, b } => vec![a, b],
+            Shape::Arc {
+                centre,
+                r,
+                from,
+                sweep,
+                ..
+            } => {
+                let n = (sweep / 5f64.to_radians()).ceil().max(1.0) as usize;
+                (0..=n)
+                    .map(|k| {
+                        let t = from + sweep * k as f64 / n as f64;
+                        [centre[0] + r * t.cos(), centre[1] + r * t.sin()]
+                    })
+                    .collect()
+            }
+        }
+    }
+
+    fn aabb(&self) -> Aabb {
+        let pts = self.polyline();
+        let pad = match self.shape {
+            // The polyline's chords sit inside the arc by at most r (1 - cos 2.5 deg).
+            Shape::Arc { r, .. } => r * (1.0 - 2.5f64.to_radians().cos()) + 1e-9,
+            Shape::Segment { .. } => 0.0,
+        };
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for q in pts {
+            for k in 0..2 {
+                lo[k] = lo[k].min(q[k]);
+                hi[k] = hi[k].max(q[k]);
+            }
+        }
+        Aabb::new(
+            Vector::new(lo[0] - pad, lo[1] - pad),
+            Vector::new(hi[0] + pad, hi[1] + pad),
+        )
+    }
 }
 
 /// One bank as a vessel sees it.
@@ -224,7 +326,7 @@ fn leg_section(l: &Leg) -> LegSection {
 
 impl Geometry {
     pub fn new(f: &Fairway) -> Geometry {
-        let mut corridors = Vec::new();
+        let mut corridors: Vec<Corridor> = Vec::new();
         for (li, leg) in f.legs.iter().enumerate() {
             let mut station = 0.0;
             for w in leg.centreline.windows(2) {
@@ -236,6 +338,8 @@ impl Geometry {
                     r: 0.5 * leg.bottom_width_m,
                     leg: li,
                     station0: station,
+                    heading: d[1].atan2(d[0]),
+                    own: (0, 0),
                 });
                 station += len;
             }
@@ -254,7 +358,9 @@ impl Geometry {
             );
             corridor_bvh.intersect_aabb(&probe).collect::<Vec<u32>>()
         };
+        let mut own = Vec::with_capacity(corridors.len());
         for (ci, c) in corridors.iter().enumerate() {
+            let first = banks.len() as u32;
             let leg = &f.legs[c.leg];
             let b = [c.a[0] + c.len * c.d[0], c.a[1] + c.len * c.d[1]];
             let right = [-c.d[1], c.d[0]];
@@ -283,8 +389,10 @@ impl Geometry {
                             t0 + (t1 - t0) * (k + 1) as f64 / n as f64,
                         );
                         banks.push(BankPiece {
-                            a: at(u0),
-                            b: at(u1),
+                            shape: Shape::Segment {
+                                a: at(u0),
+                                b: at(u1),
+                            },
                             leg: c.leg,
                             slope,
                         });
@@ -298,45 +406,43 @@ impl Geometry {
                     continue;
                 }
                 let near = others(centre, centre, c.r);
-                for k in 0..CIRCLE_PIECES {
-                    let ang = |j: f64| std::f64::consts::TAU * j / CIRCLE_PIECES as f64;
-                    let at = |a: f64| [centre[0] + c.r * a.cos(), centre[1] + c.r * a.sin()];
-                    let (pa, pb, mid) = (
-                        at(ang(k as f64)),
-                        at(ang(k as f64 + 1.0)),
-                        at(ang(k as f64 + 0.5)),
-                    );
-                    let covered = near.iter().any(|&o| {
+                let covered = |th: f64| {
+                    let q = [centre[0] + c.r * th.cos(), centre[1] + c.r * th.sin()];
+                    near.iter().any(|&o| {
                         let oc = &corridors[o as usize];
-                        oc.project(mid).0 < oc.r * (1.0 - INSIDE_TOLERANCE)
-                    });
-                    if covered {
-                        continue;
-                    }
-                    // The side of the leg the arc is on decides which bank it continues.
-                    let side_off = -(mid[0] - centre[0]) * c.d[1] + (mid[1] - centre[1]) * c.d[0];
-                    let bank = if side_off >= 0.0 { leg.right } else { leg.left };
+                        oc.project(q).0 < oc.r * (1.0 - INSIDE_TOLERANCE)
+                    })
+                };
+                // The corridor's axis splits the circle into its left and right halves.
+                let axis = c.d[1].atan2(c.d[0]);
+                for (half_from, bank) in
+                    [(axis, leg.right), (axis + std::f64::consts::PI, leg.left)]
+                {
                     let Some(slope) = bank.slope() else { continue };
-                    banks.push(BankPiece {
-                        a: pa,
-                        b: pb,
-                        leg: c.leg,
-                        slope,
-                    });
+                    for (from, sweep) in uncovered_arcs(half_from, std::f64::consts::PI, &covered) {
+                        banks.push(BankPiece {
+                            shape: Shape::Arc {
+                                centre,
+                                r: c.r,
+                                from,
+                                sweep,
+                                u0: [from.cos(), from.sin()],
+                                u1: [(from + sweep).cos(), (from + sweep).sin()],
+                            },
+                            leg: c.leg,
+                            slope,
+                        });
+                    }
                 }
             }
+            own.push((first, banks.len() as u32 - first));
+        }
+        for (c, range) in corridors.iter_mut().zip(own) {
+            c.own = range;
         }
         let bank_bvh = Bvh::from_iter(
             BvhBuildStrategy::default(),
-            banks.iter().enumerate().map(|(i, p)| {
-                (
-                    i,
-                    Aabb::new(
-                        Vector::new(p.a[0].min(p.b[0]), p.a[1].min(p.b[1])),
-                        Vector::new(p.a[0].max(p.b[0]), p.a[1].max(p.b[1])),
-                    ),
-                )
-            }),
+            banks.iter().enumerate().map(|(i, p)| (i, p.aabb())),
         );
         Geometry {
             corridors,
@@ -350,41 +456,59 @@ impl Geometry {
     /// What a vessel at `p` = [north, east], heading `psi`, sees; None off the fairway (no
     /// corridor within [`CORRIDOR_RANGE_M`]).
     pub fn sense(&self, p: [f64; 2], psi: f64) -> Option<WaterAt> {
-        let pv = Vector::new(p[0], p[1]);
-        let (ci, (d, (t, off))) = self.corridor_bvh.find_best(
-            CORRIDOR_RANGE_M,
-            |node, _| node.aabb().distance_to_local_point(pv, true),
+        // Best-first, nearer child first, on squared distances (no square root per node).
+        let box2 = |node: &parry2d_f64::partitioning::BvhNode| {
+            let (lo, hi) = (node.mins(), node.maxs());
+            let dx = (lo.x - p[0]).max(p[0] - hi.x).max(0.0);
+            let dy = (lo.y - p[1]).max(p[1] - hi.y).max(0.0);
+            dx * dx + dy * dy
+        };
+        let (ci, (d2, (t, off))) = self.corridor_bvh.find_best(
+            CORRIDOR_RANGE_M * CORRIDOR_RANGE_M,
+            |node, _| box2(node),
             |i, _| {
-                let (d, t, off) = self.corridors[i as usize].project(p);
-                Some((d, (t, off)))
+                let (d2, t, off) = self.corridors[i as usize].project2(p);
+                Some((d2, (t, off)))
             },
         )?;
+        let d = d2.sqrt();
         let c = &self.corridors[ci as usize];
         let leg = &self.legs[c.leg];
         let (s, co) = psi.sin_cos();
-        let probe = Aabb::new(
-            Vector::new(p[0] - BANK_RANGE_M, p[1] - BANK_RANGE_M),
-            Vector::new(p[0] + BANK_RANGE_M, p[1] + BANK_RANGE_M),
-        );
-        let (mut port, mut stbd): (Option<BankSeen>, Option<BankSeen>) = (None, None);
-        for i in self.bank_bvh.intersect_aabb(&probe) {
-            let b = &self.banks[i as usize];
-            let q = closest_on_segment(p, b.a, b.b);
-            let d = dist(p, q);
-            if d > BANK_RANGE_M {
-                continue;
+        // The nearest bank piece on each side, in one traversal: a node is pruned when its box
+        // is farther than the nearer-so-far of both sides (squared distances).
+        let mut best = [(BANK_RANGE_M * BANK_RANGE_M, u32::MAX); 2];
+        let consider = |best: &mut [(f64, u32); 2], i: u32| {
+            let q = self.banks[i as usize].closest(p);
+            let (ex, ey) = (q[0] - p[0], q[1] - p[1]);
+            let d2 = ex * ex + ey * ey;
+            // Starboard of the heading: cross(heading, q - p) >= 0 in (north, east).
+            let side = usize::from(co * ey - s * ex >= 0.0);
+            if d2 < best[side].0 {
+                best[side] = (d2, i);
             }
-            // Starboard of the heading: cross(heading, q - p) > 0 in (north, east).
-            let cross = co * (q[1] - p[1]) - s * (q[0] - p[0]);
-            let slot = if cross >= 0.0 { &mut stbd } else { &mut port };
-            if slot.is_none_or(|o| d < o.distance_to_toe_m) {
-                *slot = Some(BankSeen {
-                    distance_to_toe_m: d,
-                    slope: b.slope,
-                    leg: b.leg,
-                });
-            }
+        };
+        let (first, count) = c.own;
+        for i in first..first + count {
+            consider(&mut best, i);
         }
+        self.bank_bvh.traverse(|node| {
+            if box2(node) >= best[0].0.max(best[1].0) {
+                return TraversalAction::Prune;
+            }
+            if let Some(i) = node.leaf_data() {
+                consider(&mut best, i);
+            }
+            TraversalAction::Continue
+        });
+        let seen = |(d2, i): (f64, u32)| {
+            (i != u32::MAX).then(|| BankSeen {
+                distance_to_toe_m: d2.sqrt(),
+                slope: self.banks[i as usize].slope,
+                leg: self.banks[i as usize].leg,
+            })
+        };
+        let (port, stbd) = (seen(best[0]), seen(best[1]));
         let beyond_open = (off > leg.half_width && leg.right == Bank::Open)
             || (off < -leg.half_width && leg.left == Bank::Open);
         Some(WaterAt {
@@ -393,7 +517,7 @@ impl Geometry {
             station_m: c.station0 + t,
             offset_m: off,
             half_width_m: leg.half_width,
-            leg_heading: c.d[1].atan2(c.d[0]),
+            leg_heading: c.heading,
             port,
             starboard: stbd,
             section: leg.section,
@@ -440,6 +564,54 @@ fn inside_interval(a: [f64; 2], b: [f64; 2], c: &Corridor) -> Option<(f64, f64)>
     let t0 = if f(0.0) < 0.0 { 0.0 } else { root(tm, 0.0) };
     let t1 = if f(1.0) < 0.0 { 1.0 } else { root(tm, 1.0) };
     Some((t0, t1))
+}
+
+/// The arcs of [from, from + sweep] where `covered` is false: sampled, then each end refined
+/// by bisection to 1e-12 rad.
+fn uncovered_arcs(from: f64, sweep: f64, covered: &dyn Fn(f64) -> bool) -> Vec<(f64, f64)> {
+    let n = ARC_SAMPLES;
+    let th = |k: usize| from + sweep * k as f64 / n as f64;
+    let refine = |mut inside: f64, mut outside: f64| {
+        // `inside` is uncovered, `outside` covered.
+        for _ in 0..60 {
+            let m = 0.5 * (inside + outside);
+            if covered(m) {
+                outside = m;
+            } else {
+                inside = m;
+            }
+        }
+        0.5 * (inside + outside)
+    };
+    let mut out = Vec::new();
+    let mut start: Option<f64> = None;
+    for k in 0..=n {
+        let free = !covered(th(k));
+        match (start, free) {
+            (None, true) => {
+                start = Some(if k == 0 {
+                    th(0)
+                } else {
+                    refine(th(k), th(k - 1))
+                })
+            }
+            (Some(s0), false) => {
+                let end = refine(th(k - 1), th(k));
+                if end > s0 + 1e-9 {
+                    out.push((s0, end - s0));
+                }
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    if let Some(s0) = start {
+        let end = th(n);
+        if end > s0 + 1e-9 {
+            out.push((s0, end - s0));
+        }
+    }
+    out
 }
 
 /// Intervals minus (t0, t1).
