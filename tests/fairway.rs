@@ -415,3 +415,34 @@ fn bundled_fairways_load() {
         }
     }
 }
+
+/// The README's two minimal examples parse, and describe the same fairway.
+#[test]
+fn readme_examples_agree() {
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let section = &readme[readme.find("## Fairway files").unwrap()..];
+    let block = |fence: &str| {
+        let start = section.find(fence).unwrap() + fence.len();
+        let end = start + section[start..].find("```").unwrap();
+        section[start..end].to_string()
+    };
+    let t = toml_file::parse(&block("```toml\n"), "README toml").unwrap();
+    let j = geojson_file::parse(&block("```json\n"), "README json").unwrap();
+    assert_eq!(t.legs.len(), 1);
+    assert_eq!(j.legs.len(), 1);
+    // The GeoJSON's rounded degrees place the nodes within a few metres of the TOML's.
+    for (a, b) in t.nodes.iter().zip(&j.nodes) {
+        assert!(
+            narrows::fairway::dist(a.position, b.position) < 10.0,
+            "{a:?} {b:?}"
+        );
+    }
+    let (gt, gj) = (Geometry::new(&t), Geometry::new(&j));
+    let (a, b) = (
+        gt.sense([800.0, 30.0], 0.0).unwrap(),
+        gj.sense([800.0, 30.0], 0.0).unwrap(),
+    );
+    assert_eq!(a.depth_m, b.depth_m);
+    assert!((a.offset_m - b.offset_m).abs() < 1.0);
+}

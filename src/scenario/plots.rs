@@ -165,7 +165,48 @@ pub fn vessel_figures(name: &str, runs: &[VesselRun]) -> Vec<Figure> {
 /// Trajectories (east against north) with the channel's bank toes and waterlines.
 fn trajectory(name: &str, runs: &[VesselRun]) -> Figure {
     let mut ls = lines(runs, |r| r.y_m, |r| r.x_m);
-    if let Some(Waterway::Channel(c)) = runs.first().map(|r| r.world.waterway) {
+    if let Some(Waterway::Fairway(w)) = runs.first().map(|r| &r.world.waterway) {
+        // The banks within 300 m of the tracks' box (east, north), sampled every 10 m at most
+        // and cut where they leave it, so that the figure shows the water sailed.
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for p in ls.iter().flat_map(|l| l.points.iter()) {
+            lo = [lo[0].min(p.0), lo[1].min(p.1)];
+            hi = [hi[0].max(p.0), hi[1].max(p.1)];
+        }
+        let margin = 300.0;
+        let inside = |e: f64, n: f64| {
+            e >= lo[0] - margin && e <= hi[0] + margin && n >= lo[1] - margin && n <= hi[1] + margin
+        };
+        for b in &w.geometry.banks {
+            let poly = b.polyline();
+            let mut run: Vec<(f64, f64)> = Vec::new();
+            for seg in poly.windows(2) {
+                let n = (crate::fairway::dist(seg[0], seg[1]) / 10.0)
+                    .ceil()
+                    .max(1.0) as usize;
+                for k in 0..=n {
+                    let t = k as f64 / n as f64;
+                    let q = [
+                        seg[0][0] + t * (seg[1][0] - seg[0][0]),
+                        seg[0][1] + t * (seg[1][1] - seg[0][1]),
+                    ];
+                    if inside(q[1], q[0]) {
+                        run.push((q[1], q[0]));
+                    } else if !run.is_empty() {
+                        let mut l = Line::new("", std::mem::take(&mut run));
+                        l.black = true;
+                        ls.push(l);
+                    }
+                }
+            }
+            if run.len() > 1 {
+                let mut l = Line::new("", run);
+                l.black = true;
+                ls.push(l);
+            }
+        }
+    }
+    if let Some(Waterway::Channel(c)) = runs.first().map(|r| r.world.waterway.clone()) {
         // Along the axis over the span sailed, each bank at its toe (and its waterline).
         let (s, co) = c.heading.sin_cos();
         let (a0, a1) = ls

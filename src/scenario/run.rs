@@ -191,7 +191,7 @@ pub fn summary_text(run: &VesselRun) -> String {
             f("max_squat_m"),
             f("min_ukc_m"),
         );
-        if matches!(run.world.waterway, crate::water::Waterway::Channel(_)) {
+        if !matches!(run.world.waterway, crate::water::Waterway::Open { .. }) {
             line.push_str(&format!(
                 ", max bank Y {:.1} kN N {:.2} MN m, max offset {:.1} m",
                 f("max_bank_sway_n") / 1e3,

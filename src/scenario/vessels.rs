@@ -46,16 +46,20 @@ use serde::{Deserialize, Serialize};
 
 use super::{Scenario, check_name};
 use crate::error::{Checker, Error, InputError};
+use crate::fairway::Fairway;
 use crate::helm::{Helm, HelmSpec};
 use crate::interaction::squat::Formula;
 use crate::ship::{ModelOptions, Ship, Vessel, Water};
 use crate::units::{rad, rps_to_rpm};
-use crate::water::{StraightChannel, Waterway};
+use crate::water::{FairwayWater, StraightChannel, Waterway};
 use crate::world::World;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 #[serde(deny_unknown_fields)]
 pub struct WaterSpec {
+    /// A fairway file (TOML or GeoJSON), relative to the scenario: its depths and banks.
+    #[serde(default)]
+    pub fairway: Option<String>,
     #[serde(default)]
     pub depth_m: Option<f64>,
     #[serde(default)]
@@ -180,6 +184,31 @@ impl Scenario {
         )?;
         let w = &f.water;
         check_depth(&c, "water", w.depth_m, w.h_over_t)?;
+        if w.fairway.is_some() {
+            let both = if w.channel.is_some() {
+                Some("water.channel")
+            } else if w.depth_m.is_some() {
+                Some("water.depth_m")
+            } else if w.h_over_t.is_some() {
+                Some("water.h_over_t")
+            } else if f
+                .variants
+                .iter()
+                .any(|v| v.depth_m.is_some() || v.h_over_t.is_some())
+            {
+                Some("variant")
+            } else {
+                None
+            };
+            if let Some(field) = both {
+                return Err(InputError::new(
+                    src,
+                    field,
+                    "a fairway brings its own depths and banks",
+                    "give either water.fairway, or a depth (and a channel) without it",
+                ));
+            }
+        }
         if let Some(ch) = &w.channel {
             c.positive("water.channel.half_width_m", ch.half_width_m)?;
             c.within("water.channel.bank_slope", ch.bank_slope, 0.0, 20.0)?;
@@ -326,10 +355,29 @@ impl Scenario {
                 })
                 .collect()
         };
+        let fairway = match &f.water.fairway {
+            Some(path) => {
+                let fw = Fairway::load(&self.base_dir.join(path)).map_err(|e| {
+                    if e.field.is_empty() && e.problem.starts_with("cannot be read") {
+                        InputError::new(
+                            src,
+                            "water.fairway",
+                            format!("'{path}' {}", e.problem),
+                            "give the path of a fairway file, relative to the scenario",
+                        )
+                    } else {
+                        e
+                    }
+                })?;
+                Some(Arc::new(FairwayWater::new(fw)))
+            }
+            None => None,
+        };
         for (variant, depth, depth_field) in variants {
-            let waterway = match &f.water.channel {
-                None => Waterway::Open { depth_m: depth },
-                Some(ch) => Waterway::Channel(StraightChannel {
+            let waterway = match (&fairway, &f.water.channel) {
+                (Some(fw), _) => Waterway::Fairway(fw.clone()),
+                (None, None) => Waterway::Open { depth_m: depth },
+                (None, Some(ch)) => Waterway::Channel(StraightChannel {
                     centre_north_m: ch.centre_north_m,
                     centre_east_m: ch.centre_east_m,
                     heading: rad(ch.heading_deg),
@@ -391,7 +439,12 @@ impl Scenario {
     ) -> Result<Vessel, InputError> {
         let src = self.source.as_str();
         let k = |s: &str| format!("vessel[{i}].{s}");
-        let depth = waterway.depth_m();
+        let depth = waterway.depth_at(spec.x_m, spec.y_m);
+        let depth_field = if matches!(waterway, Waterway::Fairway(_)) {
+            "water.fairway"
+        } else {
+            depth_field
+        };
         let deepest = ship.draught + 0.5 * ship.trim.abs();
         if depth <= deepest {
             return Err(InputError::new(
@@ -431,6 +484,23 @@ impl Scenario {
                         spec.name, spec.x_m, spec.y_m
                     ),
                     "place the vessel inside the channel (x_m north, y_m east)",
+                ));
+            }
+        }
+        if let Waterway::Fairway(w) = waterway {
+            let at = waterway.sense(spec.x_m, spec.y_m, psi);
+            let side_out = at.banks.iter().flatten().any(|b| {
+                b.distance_to_toe_m + b.slope * (at.depth_m - ship.draught) <= 0.5 * ship.beam
+            });
+            if !at.navigable || side_out {
+                return Err(InputError::new(
+                    src,
+                    k("x_m"),
+                    format!(
+                        "{} at ({}, {}) m is off fairway '{}' (or its side is on a bank)",
+                        spec.name, spec.x_m, spec.y_m, w.fairway.name
+                    ),
+                    "place the vessel in the fairway's water (x_m north, y_m east; `narrows fairway FILE --svg` draws it)",
                 ));
             }
         }

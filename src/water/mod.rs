@@ -1,13 +1,17 @@
 //! What a vessel sees of its waterway (design.md step 1, "sense"): the local depth, each bank's
 //! distance, side and slope, and the cross-section for the blockage.
 //!
-//! This issue's waterway is open water of one depth or a straight channel of trapezoidal
-//! section; the fairway network of the next issue answers the same [`Local`] query.
+//! A waterway is open water of one depth, a straight channel of trapezoidal section, or a
+//! fairway network ([`crate::fairway`]); all three answer the same [`Local`] query.
 //! Geometry: the channel runs along `heading` (from north, clockwise) through its centre point;
 //! its half-width is measured at the bank toe (thesis Table 4.3's W0s), so the waterline
 //! half-width is W + k H for a slope 1:k (horizontal over vertical). The distances to the toes
 //! are measured across the channel, from the ship's centreline.
 
+use std::sync::Arc;
+
+use crate::fairway::Fairway;
+use crate::fairway::geometry::Geometry;
 use crate::interaction::bank::Side;
 use crate::interaction::squat::Section;
 
@@ -46,14 +50,34 @@ impl StraightChannel {
     }
 }
 
+/// A fairway with its geometry built for queries.
+pub struct FairwayWater {
+    pub fairway: Fairway,
+    pub geometry: Geometry,
+}
+
+impl FairwayWater {
+    pub fn new(fairway: Fairway) -> FairwayWater {
+        let geometry = Geometry::new(&fairway);
+        FairwayWater { fairway, geometry }
+    }
+}
+
+impl std::fmt::Debug for FairwayWater {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "FairwayWater({})", self.fairway.name)
+    }
+}
+
 /// The waterway of a run.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone)]
 pub enum Waterway {
     /// Unrestricted water of one depth, m (infinite: deep).
     Open {
         depth_m: f64,
     },
     Channel(StraightChannel),
+    Fairway(Arc<FairwayWater>),
 }
 
 /// One bank as a vessel sees it.
@@ -70,18 +94,18 @@ pub struct BankSeen {
 pub struct Local {
     pub depth_m: f64,
     pub section: Section,
-    /// The banks, if in a channel: [channel left, channel right].
-    pub banks: Option<[BankSeen; 2]>,
-    /// Offset from the channel centreline, m (0 in open water).
+    /// The nearest bank on each side that has one.
+    pub banks: [Option<BankSeen>; 2],
+    /// Offset from the centreline (the neutral steering line), m (0 in open water).
     pub offset_m: f64,
+    /// Whether the point is in navigable water (false: off the fairway).
+    pub navigable: bool,
 }
 
 impl Waterway {
-    pub fn depth_m(&self) -> f64 {
-        match self {
-            Waterway::Open { depth_m } => *depth_m,
-            Waterway::Channel(c) => c.depth_m,
-        }
+    /// The depth at a point, m (a fairway's nearest leg; infinite off every fairway).
+    pub fn depth_at(&self, north: f64, east: f64) -> f64 {
+        self.sense(north, east, 0.0).depth_m
     }
 
     pub fn sense(&self, north: f64, east: f64, psi: f64) -> Local {
@@ -89,8 +113,38 @@ impl Waterway {
             Waterway::Open { depth_m } => Local {
                 depth_m: *depth_m,
                 section: Section::Open,
-                banks: None,
+                banks: [None, None],
                 offset_m: 0.0,
+                navigable: true,
+            },
+            Waterway::Fairway(w) => match w.geometry.sense([north, east], psi) {
+                Some(at) => {
+                    let bank = |b: Option<crate::fairway::geometry::BankSeen>, side| {
+                        b.map(|b| BankSeen {
+                            side,
+                            distance_to_toe_m: b.distance_to_toe_m,
+                            slope: b.slope,
+                        })
+                    };
+                    Local {
+                        depth_m: at.depth_m,
+                        section: at.section,
+                        banks: [
+                            bank(at.port, Side::Port),
+                            bank(at.starboard, Side::Starboard),
+                        ],
+                        offset_m: at.offset_m,
+                        navigable: at.navigable,
+                    }
+                }
+                // Farther than any leg: no water of the fairway at all.
+                None => Local {
+                    depth_m: f64::INFINITY,
+                    section: Section::Open,
+                    banks: [None, None],
+                    offset_m: f64::INFINITY,
+                    navigable: false,
+                },
             },
             Waterway::Channel(c) => {
                 let e = c.offset_m(north, east);
@@ -106,19 +160,20 @@ impl Waterway {
                         area_m2: c.area_m2(),
                         top_width_m: c.top_width_m(),
                     },
-                    banks: Some([
-                        BankSeen {
+                    banks: [
+                        Some(BankSeen {
                             side: right.mirrored(),
                             distance_to_toe_m: c.half_width_m + e,
                             slope: c.bank_slope,
-                        },
-                        BankSeen {
+                        }),
+                        Some(BankSeen {
                             side: right,
                             distance_to_toe_m: c.half_width_m - e,
                             slope: c.bank_slope,
-                        },
-                    ]),
+                        }),
+                    ],
                     offset_m: e,
+                    navigable: e.abs() <= c.half_width_m,
                 }
             }
         }
@@ -142,7 +197,7 @@ mod tests {
             bank_slope: 0.0,
         };
         let l = Waterway::Channel(c).sense(0.0, -100.0, std::f64::consts::PI);
-        let [left, right] = l.banks.unwrap();
+        let [left, right] = l.banks.map(Option::unwrap);
         assert_eq!(left.side, Side::Starboard);
         assert!((left.distance_to_toe_m - 55.0).abs() < 1e-9);
         assert_eq!(right.side, Side::Port);

@@ -260,14 +260,12 @@ impl World {
             });
             v.sense(dt);
             f.ukc_m = under_keel_clearance(v);
-            if models.bank == BankModel::Norrbin
-                && !*stranded
-                && let Some(banks) = f.local.banks
-            {
+            if models.bank == BankModel::Norrbin && !*stranded {
+                let banks = f.local.banks;
                 let s = &v.ship;
                 let speed = v.speed();
                 let mut outside = false;
-                for b in banks {
+                for b in banks.into_iter().flatten() {
                     let o = norrbin::force(
                         &norrbin::Input {
                             speed_m_s: speed,
@@ -324,13 +322,15 @@ impl World {
             let f = &self.felt[i];
             self.events
                 .set(i, EventKind::Grounding, f.ukc_m <= 0.0, self.time, self.dt);
-            let bank = match self.waterway {
-                Waterway::Channel(c) => {
-                    let keel = c.half_width_at_depth_m(v.sensed.teff);
-                    f.local.offset_m.abs() + 0.5 * v.ship.beam >= keel
-                }
-                Waterway::Open { .. } => false,
-            };
+            // The side reaches a bank at the keel's depth: the toe, plus the slope's run from the
+            // bottom up to the keel. Off the fairway counts as on the bank.
+            let keel_rise = (f.local.depth_m - v.sensed.teff).max(0.0);
+            let bank = !f.local.navigable
+                || f.local
+                    .banks
+                    .iter()
+                    .flatten()
+                    .any(|b| b.distance_to_toe_m + b.slope * keel_rise <= 0.5 * v.ship.beam);
             self.events
                 .set(i, EventKind::BankContact, bank, self.time, self.dt);
             self.stranded[i] |= bank;
