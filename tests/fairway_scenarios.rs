@@ -62,6 +62,17 @@ fn bundled_fairway_scenarios_run() {
         let runs = Scenario::load(&p).unwrap().run_vessels().unwrap();
         let w = &runs[0].world;
         assert!(w.events.events.is_empty(), "{case}: {:?}", w.events.events);
+        // Both fairways have an origin: the series give latitude and longitude.
+        let csv = runs[0].series[0].csv();
+        assert!(
+            csv.lines().next().unwrap().ends_with(",lat_deg,lon_deg"),
+            "{case}"
+        );
+        let (lat, lon) = runs[0].series[0].rows[0].lat_lon_deg.unwrap();
+        assert!(
+            (53.0..55.0).contains(&lat) && (8.0..10.0).contains(&lon),
+            "{lat} {lon}"
+        );
         for s in &runs[0].series {
             // Both banks act, and the other ship passes.
             assert!(s.rows.iter().any(|r| r.y_bank_n.abs() > 1e3), "{case}");

@@ -4,6 +4,7 @@
 use crate::interaction::ship_ship::Kind;
 use crate::interaction::squat::{self, Formula, Squat};
 use crate::manoeuvre::Sample;
+use crate::water::Waterway;
 use crate::world::World;
 
 /// One record of one vessel: its track sample (state, actuators, maximum squat) and what it
@@ -35,6 +36,8 @@ pub struct Row {
     pub offset_m: f64,
     /// The squat by each of the extra formulas (sinkage and dynamic trim).
     pub extra_squat: Vec<Squat>,
+    /// Latitude and longitude, deg, when the waterway has a geodetic origin.
+    pub lat_lon_deg: Option<(f64, f64)>,
 }
 
 impl std::ops::Deref for Row {
@@ -123,6 +126,13 @@ impl Series {
             teff_m: v.sensed.teff,
             offset_m: f.local.offset_m,
             extra_squat: extra,
+            lat_lon_deg: match &world.waterway {
+                Waterway::Fairway(w) => w.fairway.origin.map(|o| {
+                    let g = o.to_geodetic([v.state[0], v.state[1]]);
+                    (g.lat_deg, g.lon_deg)
+                }),
+                _ => None,
+            },
         });
     }
 
@@ -134,6 +144,10 @@ impl Series {
         for f in &self.extra {
             let n = f.name();
             s.push_str(&format!(",{n}_sinkage_m,{n}_trim_m,{n}_max_m"));
+        }
+        let geo = self.rows.first().is_some_and(|r| r.lat_lon_deg.is_some());
+        if geo {
+            s.push_str(",lat_deg,lon_deg");
         }
         s.push('\n');
         let opt = |x: f64, p: usize| {
@@ -184,6 +198,9 @@ impl Series {
                     z.trim_m,
                     z.max_m()
                 ));
+            }
+            if let (true, Some((lat, lon))) = (geo, r.lat_lon_deg) {
+                s.push_str(&format!(",{lat:.8},{lon:.8}"));
             }
             s.push('\n');
         }
