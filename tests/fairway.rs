@@ -446,3 +446,73 @@ fn readme_examples_agree() {
     assert_eq!(a.depth_m, b.depth_m);
     assert!((a.offset_m - b.offset_m).abs() < 1.0);
 }
+
+/// Review fixes: the corridor a point is deepest inside decides; S-bends pass; lines drawn
+/// backwards are turned round; ends near but off their nodes, nodes inside other legs and
+/// origins off the globe are refused; a one-part MultiLineString is a leg.
+#[test]
+fn edges_of_the_geometry_and_the_files() {
+    // Inside the wide north leg (90 m off its centreline, half-width 100 m) though nearer
+    // the narrow branch's centreline (70 m, half-width 60 m).
+    let g = Geometry::new(&toml(TEE));
+    let w = g.sense([1070.0, 90.0], 0.0).unwrap();
+    assert!(w.navigable && w.depth_m == 8.0, "{w:?}");
+    // An S-bend: left then right, 80 m apart, 100 m wide: the cuts fall on opposite banks.
+    let s_bend = BEND
+        .replace(
+            "points = [[1000.0, 0.0]]",
+            "points = [[1000.0, 0.0], [1000.0, -80.0], [2000.0, -80.0]]",
+        )
+        .replace("x_m = 1000.0\ny_m = 1000.0", "x_m = 3000.0\ny_m = -80.0");
+    assert!(toml_file::parse(&s_bend, "s.toml").is_ok());
+    // A node inside another leg's water.
+    let inside = TEE.replace(
+        "id = \"e\"\nkind = \"berth\"\nx_m = 1000.0\ny_m = 800.0",
+        "id = \"e\"\nkind = \"berth\"\nx_m = 500.0\ny_m = 30.0",
+    );
+    bad(&inside, "node[3]", "lies inside leg 'south'");
+    // GeoJSON: drawn backwards, as one-part MultiLineStrings: the same fairway.
+    let fc = |line: &str, origin: &str| {
+        format!(
+            r#"{{"type":"FeatureCollection","coordinates":"metric",{origin}"features":[
+            {{"type":"Feature","geometry":{{"type":"Point","coordinates":[0,0]}},"properties":{{"id":"a","kind":"entrance"}}}},
+            {{"type":"Feature","geometry":{{"type":"Point","coordinates":[0,1000]}},"properties":{{"id":"b","kind":"berth"}}}},
+            {{"type":"Feature","geometry":{line},"properties":{{"id":"L","from":"a","to":"b","bottom_width_m":100,"depth_m":10}}}}]}}"#
+        )
+    };
+    let forward = geojson_file::parse(
+        &fc(
+            r#"{"type":"LineString","coordinates":[[0,0],[0,1000]]}"#,
+            "",
+        ),
+        "f",
+    )
+    .unwrap();
+    let back = geojson_file::parse(
+        &fc(
+            r#"{"type":"MultiLineString","coordinates":[[[0,1000],[0,500],[0,0]]]}"#,
+            "",
+        ),
+        "b",
+    )
+    .unwrap();
+    assert_eq!(
+        forward.legs[0].centreline.first(),
+        back.legs[0].centreline.first()
+    );
+    let near = fc(
+        r#"{"type":"LineString","coordinates":[[3,0],[0,1000]]}"#,
+        "",
+    );
+    let e = geojson_file::parse(&near, "n.geojson").unwrap_err();
+    assert!(
+        e.problem.contains("3.00 m from node 'a'") && e.field == "features[2].centreline",
+        "{e}"
+    );
+    let off_globe = fc(
+        r#"{"type":"LineString","coordinates":[[0,0],[0,1000]]}"#,
+        r#""origin":{"lat_deg":153.5,"lon_deg":8.0},"#,
+    );
+    let e = geojson_file::parse(&off_globe, "o.geojson").unwrap_err();
+    assert_eq!(e.field, "origin");
+}

@@ -8,7 +8,8 @@ use serde_json::json;
 use narrows::fairway::geometry::Geometry;
 use narrows::fairway::route::{Cost, shortest};
 use narrows::fairway::{Bank, Fairway};
-use narrows::record::figures::{Figure, Line, Panel, render_svg};
+use narrows::record::figures::render_svg;
+use narrows::scenario::plots;
 
 #[derive(clap::Args)]
 pub struct FairwayArgs {
@@ -55,37 +56,7 @@ pub fn fairway_cmd(a: FairwayArgs) -> Result<()> {
     };
     let g = Geometry::new(&f);
     if let Some(p) = &a.svg {
-        let mut lines: Vec<Line> = f
-            .legs
-            .iter()
-            .map(|l| {
-                Line::new(
-                    l.id.clone(),
-                    l.centreline.iter().map(|p| (p[1], p[0])).collect(),
-                )
-            })
-            .collect();
-        for b in &g.banks {
-            let mut l = Line::new("", b.polyline().iter().map(|q| (q[1], q[0])).collect());
-            l.black = true;
-            lines.push(l);
-        }
-        if let Some(r) = &route {
-            lines.push(Line::new(
-                "route",
-                r.track(&f).iter().map(|p| (p[1], p[0])).collect(),
-            ));
-        }
-        let fig = Figure {
-            stem: "fairway".into(),
-            title: format!("{}: legs and bank toes", f.name),
-            x_label: "east (m)".into(),
-            panels: vec![Panel {
-                y_label: "north (m)".into(),
-                lines,
-            }],
-            equal_aspect: true,
-        };
+        let fig = plots::fairway_figure(&f, &g, route.as_ref());
         render_svg(&fig, p)?;
     }
     let (lo, hi) = f.depth_range_m();

@@ -2,7 +2,8 @@
 //! and a line layer for the legs, saved together as one FeatureCollection).
 //!
 //! - Point features are nodes, with properties `id` and `kind`.
-//! - LineString features are legs, drawn from the `from` node to the `to` node, with properties
+//! - LineString features (or MultiLineStrings of one line) are legs, drawn from the `from` node
+//!   to the `to` node (a line drawn the other way is turned round), with properties
 //!   `id`, `from`, `to`, `bottom_width_m`, `depth_m` and optionally `bank_left`, `bank_right`
 //!   (objects as in the TOML format: `{"kind": "sloped", "slope": 3}`, `{"kind": "quay"}`,
 //!   `{"kind": "open"}`), `speed_limit_kn` and `traffic`.
@@ -103,6 +104,19 @@ pub fn parse(text: &str, source: &str) -> Result<Fairway, InputError> {
         ),
         None => None,
     };
+    if let Some(o) = origin
+        && !(o.lat_deg.abs() <= 90.0 && o.lon_deg.abs() <= 180.0)
+    {
+        return Err(InputError::new(
+            source,
+            "origin",
+            format!(
+                "({}, {}) is not a latitude and longitude",
+                o.lat_deg, o.lon_deg
+            ),
+            "give lat_deg in -90..90 and lon_deg in -180..180",
+        ));
+    }
     let coords = match member("coordinates") {
         Some(v) => serde_json::from_value::<Coordinates>(v)
             .map_err(|e| bad("coordinates", e, "give \"lonlat\" or \"metric\""))?,
@@ -165,8 +179,16 @@ pub fn parse(text: &str, source: &str) -> Result<Fairway, InputError> {
                 "draw nodes as points and legs as lines",
             ));
         };
-        match &g.value {
-            geojson::GeometryValue::Point { coordinates } => {
+        // A leg's line: a LineString, or a MultiLineString of one part (as QGIS saves lines).
+        let line = match &g.value {
+            geojson::GeometryValue::LineString { coordinates } => Some(coordinates),
+            geojson::GeometryValue::MultiLineString { coordinates } if coordinates.len() == 1 => {
+                Some(&coordinates[0])
+            }
+            _ => None,
+        };
+        match (&g.value, line) {
+            (geojson::GeometryValue::Point { coordinates }, _) => {
                 let p: NodeProps = serde_json::from_value(props).map_err(|e| {
                     bad(&format!("{at}.properties"), e, "a node has id and kind (entrance, junction, berth, anchorage, passing_place)")
                 })?;
@@ -178,7 +200,7 @@ pub fn parse(text: &str, source: &str) -> Result<Fairway, InputError> {
                 });
                 node_feature.push(i);
             }
-            geojson::GeometryValue::LineString { coordinates } => {
+            (_, Some(coordinates)) => {
                 let p: LegProps = serde_json::from_value(props).map_err(|e| {
                     bad(&format!("{at}.properties"), e, "a leg has id, from, to, bottom_width_m and depth_m (README, \"Fairway files\")")
                 })?;
@@ -201,15 +223,21 @@ pub fn parse(text: &str, source: &str) -> Result<Fairway, InputError> {
                 });
                 leg_feature.push(i);
             }
-            other => {
+            (other, None) => {
                 let kind = serde_json::to_value(other)
                     .ok()
                     .and_then(|v| v.get("type").and_then(|t| t.as_str().map(str::to_string)))
                     .unwrap_or_else(|| "this".into());
+                let id = props
+                    .get("id")
+                    .and_then(|v| v.as_str())
+                    .map_or(String::new(), |id| format!(" ('{id}')"));
                 return Err(InputError::new(
                     source,
                     at,
-                    format!("a {kind} geometry is neither a node (Point) nor a leg (LineString)"),
+                    format!(
+                        "feature{id}: a {kind} geometry is neither a node (Point) nor a leg (LineString, or a MultiLineString of one line)"
+                    ),
                     "draw nodes as points and legs as lines; remove other features",
                 ));
             }

@@ -13,9 +13,11 @@
 //! search for the nearest corridor within [`CORRIDOR_RANGE_M`] and one box query for the bank
 //! pieces within [`BANK_RANGE_M`], whichever side of the vessel each lies on.
 //!
-//! Choices: the local depth, half-width, cross-section and neutral steering line are the
-//! nearest corridor's (so a depth steps where two legs meet, on the bisector of their
-//! centrelines). The neutral steering line is the centreline (symmetric sections). The cross
+//! Choices: the local depth, half-width, cross-section and neutral steering line are those of
+//! the corridor the point is deepest inside (the smallest distance to the centreline minus
+//! the half-width; so a depth steps where two legs meet, on the bisector of their edges, and a
+//! point in a wide basin belongs to the basin, not to a narrow berth leg whose centreline is
+//! nearer). The neutral steering line is the centreline (symmetric sections). The cross
 //! section for the blockage is the trapezoid H (W + H (k_left + k_right)/2); a leg with an open
 //! side is open water to the squat formulas. A point is navigable inside a corridor, or beyond
 //! an open side.
@@ -39,7 +41,10 @@ pub const BANK_RANGE_M: f64 = 500.0;
 const PIECE_M: f64 = 1000.0;
 /// Samples per half circle when finding which arcs of a corridor's end circle are banks; the
 /// ends of each arc are then found by bisection.
-const ARC_SAMPLES: usize = 180;
+const ARC_SAMPLES: usize = 1440;
+/// Arcs shorter than this are left out, m (the slivers a bisection leaves at a straight
+/// vertex).
+const MIN_ARC_M: f64 = 1e-3;
 /// A point is inside a corridor when nearer its centreline than (1 - this) of its radius: the
 /// corridors' own boundaries (and those of collinear neighbours) do not count.
 const INSIDE_TOLERANCE: f64 = 1e-9;
@@ -234,6 +239,8 @@ impl WaterAt {
 /// The fairway's water, indexed for queries.
 pub struct Geometry {
     corridors: Vec<Corridor>,
+    /// The widest corridor's radius, m.
+    max_half_width: f64,
     pub banks: Vec<BankPiece>,
     corridor_bvh: Bvh,
     bank_bvh: Bvh,
@@ -258,6 +265,9 @@ fn unit(a: [f64; 2], b: [f64; 2]) -> ([f64; 2], f64) {
 /// a bend is so tight for the leg's width that the inner toe line folds back over itself.
 pub fn self_intersection(leg: &Leg) -> Option<String> {
     let p = &leg.centreline;
+    if p.len() < 2 {
+        return Some("its centreline has fewer than two points".into());
+    }
     let n = p.len() - 1;
     for i in 0..n {
         for j in i + 2..n {
@@ -270,24 +280,29 @@ pub fn self_intersection(leg: &Leg) -> Option<String> {
     }
     let r = 0.5 * leg.bottom_width_m;
     // The inner toe line at a vertex turning by theta is cut back r tan(theta/2) along each
-    // adjacent segment; where the cuts of a segment's two ends overlap, the bank folds.
-    let cut = |k: usize| -> f64 {
+    // adjacent segment, on the side the leg turns to. Where a segment's two cuts on the same
+    // side overlap, that toe line folds back over itself: a self-intersecting bank. (Turns
+    // to opposite sides cut opposite banks: an S-bend passes.)
+    let cut = |k: usize| -> (f64, f64) {
         if k == 0 || k == n {
-            return 0.0;
+            return (0.0, 0.0);
         }
         let (d1, _) = unit(p[k - 1], p[k]);
         let (d2, _) = unit(p[k], p[k + 1]);
         let c = (d1[0] * d2[0] + d1[1] * d2[1]).clamp(-1.0, 1.0);
+        let side = (d1[0] * d2[1] - d1[1] * d2[0]).signum();
         let theta = c.acos();
         if theta > 0.999 * std::f64::consts::PI {
-            f64::INFINITY
+            (side, f64::INFINITY)
         } else {
-            r * (0.5 * theta).tan()
+            (side, r * (0.5 * theta).tan())
         }
     };
     for k in 0..n {
         let len = dist(p[k], p[k + 1]);
-        if cut(k) + cut(k + 1) > len {
+        let ((s0, c0), (s1, c1)) = (cut(k), cut(k + 1));
+        let folded = if s0 == s1 { c0 + c1 } else { c0.max(c1) };
+        if folded > len {
             return Some(format!(
                 "its inner bank crosses itself at centreline segment {k} ({len:.1} m long, too short for bends this tight at a bottom width of {} m)",
                 leg.bottom_width_m
@@ -420,6 +435,9 @@ impl Geometry {
                 {
                     let Some(slope) = bank.slope() else { continue };
                     for (from, sweep) in uncovered_arcs(half_from, std::f64::consts::PI, &covered) {
+                        if c.r * sweep < MIN_ARC_M {
+                            continue;
+                        }
                         banks.push(BankPiece {
                             shape: Shape::Arc {
                                 centre,
@@ -445,6 +463,7 @@ impl Geometry {
             banks.iter().enumerate().map(|(i, p)| (i, p.aabb())),
         );
         Geometry {
+            max_half_width: corridors.iter().map(|c| c.r).fold(0.0, f64::max),
             corridors,
             banks,
             corridor_bvh,
@@ -463,15 +482,19 @@ impl Geometry {
             let dy = (lo.y - p[1]).max(p[1] - hi.y).max(0.0);
             dx * dx + dy * dy
         };
-        let (ci, (d2, (t, off))) = self.corridor_bvh.find_best(
-            CORRIDOR_RANGE_M * CORRIDOR_RANGE_M,
-            |node, _| box2(node),
+        // The corridor whose edge is farthest outside the point (deepest inside it): the cost
+        // d - r + r_max is at least the distance to the r-padded box, so the search stays exact.
+        let r_max = self.max_half_width;
+        let (ci, (_, (d, t, off))) = self.corridor_bvh.find_best(
+            CORRIDOR_RANGE_M + r_max,
+            |node, _| box2(node).sqrt(),
             |i, _| {
-                let (d2, t, off) = self.corridors[i as usize].project2(p);
-                Some((d2, (t, off)))
+                let c = &self.corridors[i as usize];
+                let (d2, t, off) = c.project2(p);
+                let d = d2.sqrt();
+                Some((d - c.r + r_max, (d, t, off)))
             },
         )?;
-        let d = d2.sqrt();
         let c = &self.corridors[ci as usize];
         let leg = &self.legs[c.leg];
         let (s, co) = psi.sin_cos();

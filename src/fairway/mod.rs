@@ -114,6 +114,18 @@ pub fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
 }
 
+/// Distance from a point to a segment, m.
+pub fn point_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+    let l2 = dx * dx + dy * dy;
+    let t = if l2 > 0.0 {
+        (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    dist(p, [a[0] + t * dx, a[1] + t * dy])
+}
+
 /// Nodes closer than this are the same place twice, m.
 pub const NODE_OVERLAP_M: f64 = 1.0;
 
@@ -269,8 +281,32 @@ impl Fairway {
                 )?;
             }
             // The centreline: the from node, the points (ends snapped to the nodes), the to node.
+            // A line drawn from `to` to `from` is turned round.
             let (a, b) = (nodes[from].position, nodes[to].position);
             let mut pts: Vec<[f64; 2]> = r.points.clone();
+            if let (Some(f0), Some(l0)) = (pts.first(), pts.last())
+                && pts.len() >= 2
+                && dist(*f0, b) < NODE_OVERLAP_M
+                && dist(*l0, a) < NODE_OVERLAP_M
+            {
+                pts.reverse();
+            }
+            let hw = 0.5 * r.bottom_width_m;
+            for (end, p, node) in [("first", pts.first(), from), ("last", pts.last(), to)] {
+                if let Some(p) = p {
+                    let d = dist(*p, nodes[node].position);
+                    if (NODE_OVERLAP_M..hw).contains(&d) {
+                        return Err(err(
+                            format!("{at}.centreline"),
+                            format!(
+                                "leg '{}': its {end} point is {d:.2} m from node '{}', near it but not on it",
+                                r.id, nodes[node].id
+                            ),
+                            "snap the line's end to its node (within 1 m), or leave the end out",
+                        ));
+                    }
+                }
+            }
             if pts.first().is_some_and(|p| dist(*p, a) < NODE_OVERLAP_M) {
                 pts.remove(0);
             }
@@ -315,6 +351,32 @@ impl Fairway {
                 ));
             }
             legs.push(leg);
+        }
+        // A node inside another leg's water, without being one of its ends, would join the
+        // water but not the graph.
+        for (li, l) in legs.iter().enumerate() {
+            for (ni, n) in nodes.iter().enumerate() {
+                if ni == l.from || ni == l.to {
+                    continue;
+                }
+                let d = l
+                    .centreline
+                    .windows(2)
+                    .map(|w| point_segment(n.position, w[0], w[1]))
+                    .fold(f64::INFINITY, f64::min);
+                if d < 0.5 * l.bottom_width_m {
+                    return Err(err(
+                        what(true, ni),
+                        format!(
+                            "node '{}' lies inside leg '{}' ({d:.1} m from its centreline) without being one of its ends ({})",
+                            n.id,
+                            l.id,
+                            what(false, li)
+                        ),
+                        "split the leg at the node into two legs, or move the node out of the leg's water",
+                    ));
+                }
+            }
         }
         Ok(Fairway {
             name,

@@ -120,7 +120,7 @@ mod tests {
         }
     }
 
-    /// The distance from the Kiel lighthouse to Friedrichsort lighthouse, about 9 km: the
+    /// Two points of the Kiel Fjord 13 km apart: the
     /// tangent plane agrees with a haversine on the mean sphere to 0.5 %, and the round trip
     /// returns the same point.
     #[test]

@@ -277,3 +277,39 @@ pub fn manoeuvre_figures(name: &str, cases: &[(String, &[Sample])]) -> Vec<Figur
         ),
     ]
 }
+
+/// A fairway's legs (coloured, labelled), bank toes (black) and, optionally, a route's track.
+pub fn fairway_figure(
+    f: &crate::fairway::Fairway,
+    g: &crate::fairway::geometry::Geometry,
+    route: Option<&crate::fairway::route::Route>,
+) -> Figure {
+    let mut lines: Vec<Line> = f
+        .legs
+        .iter()
+        .map(|l| {
+            Line::new(
+                l.id.clone(),
+                l.centreline.iter().map(|p| (p[1], p[0])).collect(),
+            )
+        })
+        .collect();
+    for b in &g.banks {
+        let mut l = Line::new("", b.polyline().iter().map(|q| (q[1], q[0])).collect());
+        l.black = true;
+        lines.push(l);
+    }
+    if let Some(r) = route {
+        lines.push(Line::new(
+            "route",
+            r.track(f).iter().map(|p| (p[1], p[0])).collect(),
+        ));
+    }
+    Figure {
+        stem: f.name.clone(),
+        title: format!("{}: legs and bank toes", f.name),
+        x_label: "east (m)".into(),
+        panels: vec![panel("north (m)", lines)],
+        equal_aspect: true,
+    }
+}
