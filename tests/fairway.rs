@@ -47,6 +47,10 @@ fn straight_channel() {
     assert!((p.distance_to_toe_m - 55.0).abs() < 1e-9, "{p:?}");
     assert!((s.distance_to_toe_m - 105.0).abs() < 1e-9, "{s:?}");
     assert_eq!((p.slope, s.slope), (0.0, 0.0));
+    assert_eq!(
+        (p.kind, s.kind),
+        (narrows::fairway::Bank::Quay, narrows::fairway::Bank::Quay)
+    );
     assert!((w.offset_m + 25.0).abs() < 1e-9 && (w.station_m - 1000.0).abs() < 1e-9);
     assert_eq!(w.depth_m, 10.44);
     assert_eq!(w.half_width_m, 80.0);
@@ -86,6 +90,10 @@ fn sloped_section_blockage() {
     let blockage = 26.0 * 8.7 / area;
     assert!((blockage - 0.11325).abs() < 1e-5, "{blockage}");
     assert_eq!(w.port.unwrap().slope, 3.0);
+    assert_eq!(
+        w.port.unwrap().kind,
+        narrows::fairway::Bank::Sloped { slope: 3.0 }
+    );
 }
 
 const BEND: &str = r#"

@@ -127,6 +127,8 @@ pub struct BankPiece {
     pub leg: usize,
     /// Slope k of the bank (0: a quay).
     pub slope: f64,
+    /// The bank's type (sloped or quay).
+    pub kind: Bank,
 }
 
 impl BankPiece {
@@ -202,6 +204,8 @@ pub struct BankSeen {
     /// From the vessel's position to the nearest point of the bank toe, m.
     pub distance_to_toe_m: f64,
     pub slope: f64,
+    /// The bank's type (sloped or quay).
+    pub kind: Bank,
     /// The leg the bank belongs to.
     pub leg: usize,
 }
@@ -410,6 +414,7 @@ impl Geometry {
                             },
                             leg: c.leg,
                             slope,
+                            kind: bank,
                         });
                     }
                 }
@@ -449,6 +454,7 @@ impl Geometry {
                             },
                             leg: c.leg,
                             slope,
+                            kind: bank,
                         });
                     }
                 }
@@ -528,6 +534,7 @@ impl Geometry {
             (i != u32::MAX).then(|| BankSeen {
                 distance_to_toe_m: d2.sqrt(),
                 slope: self.banks[i as usize].slope,
+                kind: self.banks[i as usize].kind,
                 leg: self.banks[i as usize].leg,
             })
         };
