@@ -11,6 +11,7 @@
 //! to port and starboard of a ship sailing that way. The centreline starts at the `from` node
 //! and ends at the `to` node (given intermediate points lie between).
 
+pub mod bank;
 pub mod geojson_file;
 pub mod geometry;
 pub mod projection;
