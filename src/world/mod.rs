@@ -18,12 +18,14 @@
 //! and hull contact are logged and the vessels sail on, as the thesis's overtaking does; a study
 //! counts them.
 //!
-//! The pair stage visits pairs in a fixed order (i < j), so every vessel sums its contributions
-//! in the same order on any machine. This worlds have one or two vessels and every pair
-//! is tested; the broad phase (a bounding-volume hierarchy) comes with traffic. With `profile`
+//! The pair stage takes its candidates from the broad phase ([`broad_phase`]: hull boxes
+//! inflated by the interaction range in a parry2d bounding-volume hierarchy) and visits them in
+//! a fixed order (i < j), so every vessel sums its contributions in the same order on any
+//! machine. With `profile`
 //! set, [`StageTimes`] counts the wall time of each stage; it never changes a result. The world owns its workspace
 //! (`felt`, `hulls`), reused every step, so a step allocates nothing.
 
+pub mod broad_phase;
 pub mod events;
 
 use std::time::{Duration, Instant};
@@ -38,6 +40,7 @@ use crate::ship::{Integrator, Vessel, Water};
 use crate::validity::{Model, ValidityPolicy};
 use crate::water::{Local, Waterway};
 
+use broad_phase::{BroadPhase, INTERACTION_RANGE_L, hull_box};
 pub use events::{Event, EventKind};
 
 /// What a vessel felt of its surroundings in the last step.
@@ -96,6 +99,8 @@ pub struct World {
     pub events: events::Log,
     /// Vessels stranded on a bank (stopped, not integrated).
     pub stranded: Vec<bool>,
+    /// The candidate pairs of this step.
+    pub broad: BroadPhase,
     /// Time every stage into `stage_times` (off by default: reading the clock six times a step
     /// costs about as much as a small stage).
     pub profile: bool,
@@ -126,6 +131,7 @@ impl World {
             felt: vec![Felt::empty(local); n],
             events: events::Log::new(n),
             stranded: vec![false; n],
+            broad: BroadPhase::default(),
             profile: false,
             stage_times: StageTimes::default(),
         };
@@ -180,64 +186,72 @@ impl World {
         }
     }
 
-    /// Stage 2: ship-to-ship forces and blockage, pair by pair in a fixed order.
+    /// Stage 2: the broad phase, then ship-to-ship forces and blockage, pair by pair in a
+    /// fixed order.
     pub fn pairs(&mut self) {
-        let n = self.vessels.len();
-        for i in 0..n {
-            for j in i + 1..n {
-                let (a, b) = (
-                    hull(&self.vessels[i], &self.felt[i]),
-                    hull(&self.vessels[j], &self.felt[j]),
-                );
-                // Blockage: the other ship's section, weighed by how much of it is alongside and,
-                // in open water, by how much of its beam lies within Barrass's width of influence
-                // (so that it fades in smoothly); in a channel it blocks the same cross-section.
-                for (own, other, k) in [(&a, &b, i), (&b, &a, j)] {
-                    let lateral_share = match self.felt[k].local.section {
-                        Section::Channel { .. } => 1.0,
-                        Section::Open => {
-                            let fb = barrass::width_of_influence_m(
-                                self.vessels[k].ship.block_coefficient,
-                                own.beam,
-                            );
-                            let sp = ship_ship::lateral(own, other).abs();
-                            ((0.5 * fb + 0.5 * other.beam - sp) / other.beam).clamp(0.0, 1.0)
-                        }
-                    };
-                    self.felt[k].other_ships_area_m2 += lateral_share
-                        * ship_ship::alongside_fraction(own, other)
-                        * other.beam
-                        * other.draught;
-                }
-                if self.models.ship_ship == ShipShipModel::None {
-                    continue;
-                }
-                let Some(p) = ship_ship::varyani(&a, &b, &self.models.varyani, self.policy) else {
-                    continue;
+        self.broad.update(self.vessels.iter().map(|v| {
+            hull_box(
+                [v.state[0], v.state[1]],
+                v.state[2],
+                v.ship.lpp,
+                v.ship.beam,
+                INTERACTION_RANGE_L * v.ship.lpp,
+            )
+        }));
+        for pair in 0..self.broad.pairs.len() {
+            let (i, j) = self.broad.pairs[pair];
+            let (a, b) = (
+                hull(&self.vessels[i], &self.felt[i]),
+                hull(&self.vessels[j], &self.felt[j]),
+            );
+            // Blockage: the other ship's section, weighed by how much of it is alongside and,
+            // in open water, by how much of its beam lies within Barrass's width of influence
+            // (so that it fades in smoothly); in a channel it blocks the same cross-section.
+            for (own, other, k) in [(&a, &b, i), (&b, &a, j)] {
+                let lateral_share = match self.felt[k].local.section {
+                    Section::Channel { .. } => 1.0,
+                    Section::Open => {
+                        let fb = barrass::width_of_influence_m(
+                            self.vessels[k].ship.block_coefficient,
+                            own.beam,
+                        );
+                        let sp = ship_ship::lateral(own, other).abs();
+                        ((0.5 * fb + 0.5 * other.beam - sp) / other.beam).clamp(0.0, 1.0)
+                    }
                 };
-                let model = match p.kind {
-                    Kind::Overtaking => Model::VaryaniOvertaking,
-                    _ => Model::VaryaniEncounter,
-                };
-                for (k, e) in [(i, p.a), (j, p.b)] {
-                    let f = &mut self.felt[k];
-                    f.ships[0] += e.y_n;
-                    f.ships[1] += e.n_nm;
-                    let nearer = f.pair.is_none_or(|(_, xi, _, _)| e.xi.abs() < xi.abs());
-                    if nearer {
-                        f.pair = Some((p.kind, e.xi, e.cy, e.cn));
+                self.felt[k].other_ships_area_m2 += lateral_share
+                    * ship_ship::alongside_fraction(own, other)
+                    * other.beam
+                    * other.draught;
+            }
+            if self.models.ship_ship == ShipShipModel::None {
+                continue;
+            }
+            let Some(p) = ship_ship::varyani(&a, &b, &self.models.varyani, self.policy) else {
+                continue;
+            };
+            let model = match p.kind {
+                Kind::Overtaking => Model::VaryaniOvertaking,
+                _ => Model::VaryaniEncounter,
+            };
+            for (k, e) in [(i, p.a), (j, p.b)] {
+                let f = &mut self.felt[k];
+                f.ships[0] += e.y_n;
+                f.ships[1] += e.n_nm;
+                let nearer = f.pair.is_none_or(|(_, xi, _, _)| e.xi.abs() < xi.abs());
+                if nearer {
+                    f.pair = Some((p.kind, e.xi, e.cy, e.cn));
+                }
+                let mut names = [""; 4];
+                let mut m = 0;
+                for (out, name) in e.outside.iter().zip(ship_ship::varyani::RATIO_NAMES) {
+                    if *out {
+                        names[m] = name;
+                        m += 1;
                     }
-                    let mut names = [""; 4];
-                    let mut m = 0;
-                    for (out, name) in e.outside.iter().zip(ship_ship::varyani::RATIO_NAMES) {
-                        if *out {
-                            names[m] = name;
-                            m += 1;
-                        }
-                    }
-                    if m > 0 && self.dt > 0.0 {
-                        self.vessels[k].validity.note(model, &names[..m], self.dt);
-                    }
+                }
+                if m > 0 && self.dt > 0.0 {
+                    self.vessels[k].validity.note(model, &names[..m], self.dt);
                 }
             }
         }
@@ -335,16 +349,16 @@ impl World {
                 .set(i, EventKind::BankContact, bank, self.time, self.dt);
             self.stranded[i] |= bank;
         }
-        for i in 0..n {
-            for j in i + 1..n {
-                let (a, b) = (
-                    hull(&self.vessels[i], &self.felt[i]),
-                    hull(&self.vessels[j], &self.felt[j]),
-                );
-                let along = ship_ship::alongside_fraction(&a, &b) > 0.0;
-                let touching = along && ship_ship::lateral(&a, &b).abs() < 0.5 * (a.beam + b.beam);
-                self.events.set_pair(i, j, touching, self.time, self.dt);
-            }
+        // Hull contact, on the broad phase's pairs (hulls in contact are well within range).
+        for pair in 0..self.broad.pairs.len() {
+            let (i, j) = self.broad.pairs[pair];
+            let (a, b) = (
+                hull(&self.vessels[i], &self.felt[i]),
+                hull(&self.vessels[j], &self.felt[j]),
+            );
+            let along = ship_ship::alongside_fraction(&a, &b) > 0.0;
+            let touching = along && ship_ship::lateral(&a, &b).abs() < 0.5 * (a.beam + b.beam);
+            self.events.set_pair(i, j, touching, self.time, self.dt);
         }
     }
 }

@@ -1,0 +1,176 @@
+//! Broad phase (design.md step 2): each hull's bounding box, inflated by its interaction
+//! range, goes into a parry2d bounding-volume hierarchy; the overlapping boxes are the
+//! candidate pairs, in a fixed order (i < j, sorted), so that every vessel sums its pair
+//! contributions in the same order on any machine.
+//!
+//! The hierarchy is kept between steps: each step updates every leaf's box and rebuilds the
+//! tree over them (binned SAH; plain refitting degrades as vessels move), reusing its
+//! workspace, so a step allocates nothing once the first has sized the buffers.
+//!
+//! Choice: a hull's box is inflated by [`INTERACTION_RANGE_L`] of its own length on every
+//! side. Two boxes then overlap whenever the hulls are within 2 (L1 + L2) of each other, which
+//! covers Varyani's stagger range (|xi'| <= 4, formulas.md 12) and separations up to 4 L for
+//! equal ships, and the passing-ship blockage of the squat.
+
+use parry2d_f64::bounding_volume::Aabb;
+use parry2d_f64::math::Vector;
+use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy, BvhWorkspace};
+
+/// A hull's box is inflated by this many of its lengths on every side.
+pub const INTERACTION_RANGE_L: f64 = 2.0;
+
+/// The axis-aligned box of a hull of length `lpp` and beam `beam` at [north, east] `p` and
+/// heading `psi`, inflated by `margin` on every side.
+pub fn hull_box(p: [f64; 2], psi: f64, lpp: f64, beam: f64, margin: f64) -> Aabb {
+    let (s, c) = psi.sin_cos();
+    // Half extents of the rotated rectangle along north and east.
+    let hn = 0.5 * (lpp * c.abs() + beam * s.abs()) + margin;
+    let he = 0.5 * (lpp * s.abs() + beam * c.abs()) + margin;
+    Aabb::new(
+        Vector::new(p[0] - hn, p[1] - he),
+        Vector::new(p[0] + hn, p[1] + he),
+    )
+}
+
+/// The candidate pairs of a world, kept from step to step.
+#[derive(Clone, Default)]
+pub struct BroadPhase {
+    bvh: Bvh,
+    workspace: BvhWorkspace,
+    boxes: Vec<Aabb>,
+    /// Candidate pairs (i, j), i < j, sorted.
+    pub pairs: Vec<(usize, usize)>,
+}
+
+impl std::fmt::Debug for BroadPhase {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "BroadPhase({} boxes, {} pairs)",
+            self.boxes.len(),
+            self.pairs.len()
+        )
+    }
+}
+
+impl BroadPhase {
+    /// Update with this step's boxes (one per vessel, in vessel order) and find the pairs.
+    pub fn update(&mut self, boxes: impl Iterator<Item = Aabb>) {
+        self.boxes.clear();
+        self.boxes.extend(boxes);
+        let n = self.boxes.len();
+        self.pairs.clear();
+        if n < 2 {
+            return;
+        }
+        if self.bvh.leaf_count() as usize != n {
+            // The first step (or a changed fleet): build from scratch.
+            self.bvh = Bvh::from_iter(
+                BvhBuildStrategy::default(),
+                self.boxes.iter().copied().enumerate(),
+            );
+        } else {
+            for (i, b) in self.boxes.iter().enumerate() {
+                self.bvh.insert_or_update_partially(*b, i as u32, 0.0);
+            }
+            self.bvh
+                .rebuild(&mut self.workspace, BvhBuildStrategy::default());
+        }
+        for (i, b) in self.boxes.iter().enumerate() {
+            for j in self.bvh.intersect_aabb(b) {
+                let j = j as usize;
+                if j > i {
+                    self.pairs.push((i, j));
+                }
+            }
+        }
+        self.pairs.sort_unstable();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A small deterministic generator for the property test.
+    struct Lcg(u64);
+    impl Lcg {
+        fn next(&mut self) -> f64 {
+            self.0 = self
+                .0
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (self.0 >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    fn brute(boxes: &[Aabb]) -> Vec<(usize, usize)> {
+        let mut out = Vec::new();
+        for i in 0..boxes.len() {
+            for j in i + 1..boxes.len() {
+                let (a, b) = (&boxes[i], &boxes[j]);
+                let overlap = a.mins.x <= b.maxs.x
+                    && b.mins.x <= a.maxs.x
+                    && a.mins.y <= b.maxs.y
+                    && b.mins.y <= a.maxs.y;
+                if overlap {
+                    out.push((i, j));
+                }
+            }
+        }
+        out
+    }
+
+    /// The broad phase returns exactly the pairs a brute-force O(N^2) check returns, over
+    /// random configurations that move from step to step.
+    #[test]
+    fn same_pairs_as_brute_force() {
+        for (seed, n, extent) in [
+            (1, 0, 1e3),
+            (2, 1, 1e3),
+            (3, 2, 50.0),
+            (4, 40, 2e3),
+            (5, 300, 2e4),
+        ] {
+            let mut rng = Lcg(seed);
+            let mut ships: Vec<([f64; 2], f64, f64)> = (0..n)
+                .map(|_| {
+                    (
+                        [rng.next() * extent, rng.next() * extent],
+                        rng.next() * 6.3,
+                        60.0 + 240.0 * rng.next(),
+                    )
+                })
+                .collect();
+            let mut bp = BroadPhase::default();
+            for _step in 0..5 {
+                let boxes: Vec<Aabb> = ships
+                    .iter()
+                    .map(|(p, psi, l)| hull_box(*p, *psi, *l, 0.16 * l, INTERACTION_RANGE_L * l))
+                    .collect();
+                bp.update(boxes.iter().copied());
+                assert_eq!(bp.pairs, brute(&boxes), "seed {seed}, n {n}");
+                for s in &mut ships {
+                    s.0[0] += 400.0 * (rng.next() - 0.5);
+                    s.0[1] += 400.0 * (rng.next() - 0.5);
+                    s.1 += rng.next() - 0.5;
+                }
+            }
+        }
+    }
+
+    /// The box holds the rotated hull.
+    #[test]
+    fn hull_box_holds_the_hull() {
+        for psi in [0.0, 0.3, 1.0, 2.5, -0.7] {
+            let b = hull_box([10.0, -20.0], psi, 100.0, 20.0, 0.0);
+            let (s, c) = f64::sin_cos(psi);
+            for (along, across) in [(50.0, 10.0), (50.0, -10.0), (-50.0, 10.0), (-50.0, -10.0)] {
+                let n = 10.0 + along * c - across * s;
+                let e = -20.0 + along * s + across * c;
+                assert!(n >= b.mins.x - 1e-9 && n <= b.maxs.x + 1e-9);
+                assert!(e >= b.mins.y - 1e-9 && e <= b.maxs.y + 1e-9);
+            }
+        }
+    }
+}
