@@ -27,6 +27,10 @@ use narrows::{Error, InputError};
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Worker threads for the world's per-vessel stages (default: one per core). Results are
+    /// byte-identical for any number.
+    #[arg(long, global = true, value_name = "N")]
+    threads: Option<usize>,
 }
 
 #[derive(Subcommand)]
@@ -126,6 +130,21 @@ fn main() -> ExitCode {
 }
 
 fn run(cli: Cli) -> anyhow::Result<()> {
+    if let Some(n) = cli.threads {
+        if n == 0 {
+            return Err(InputError::new(
+                "--threads",
+                "threads",
+                "0 threads cannot run anything",
+                "give 1 or more (or leave it out for one per core)",
+            )
+            .into());
+        }
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build_global()
+            .context("setting up the worker threads")?;
+    }
     match cli.command {
         Command::Ships { export, output } => ships(export, output),
         Command::Manoeuvre(a) => manoeuvre_cmd(a),

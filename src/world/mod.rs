@@ -41,6 +41,13 @@ use crate::validity::{Model, ValidityPolicy};
 use crate::water::{Local, Waterway};
 
 use broad_phase::{BroadPhase, INTERACTION_RANGE_L, hull_box};
+use rayon::prelude::*;
+
+/// Worlds with at least this many vessels run their per-vessel stages on rayon's threads; a
+/// smaller world is faster on one (the stages' results do not depend on it).
+pub const PARALLEL_MIN_VESSELS: usize = 64;
+/// Vessels per rayon task.
+pub const PARALLEL_CHUNK: usize = 16;
 pub use events::{Event, EventKind};
 
 /// What a vessel felt of its surroundings in the last step.
@@ -181,8 +188,18 @@ impl World {
 
     /// Stage 1: the local water of every vessel; clears last step's interaction.
     pub fn sense(&mut self) {
-        for (v, f) in self.vessels.iter().zip(self.felt.iter_mut()) {
-            *f = Felt::empty(self.waterway.sense(v.state[0], v.state[1], v.state[2]));
+        let water = &self.waterway;
+        let work = |(v, f): (&Vessel, &mut Felt)| {
+            *f = Felt::empty(water.sense(v.state[0], v.state[1], v.state[2]));
+        };
+        if self.vessels.len() >= PARALLEL_MIN_VESSELS {
+            self.vessels
+                .par_iter()
+                .zip(self.felt.par_iter_mut())
+                .with_min_len(PARALLEL_CHUNK)
+                .for_each(work);
+        } else {
+            self.vessels.iter().zip(self.felt.iter_mut()).for_each(work);
         }
     }
 
@@ -261,12 +278,7 @@ impl World {
     /// counted outside validity boxes (0 while setting up).
     pub fn per_vessel(&mut self, dt: f64) {
         let (models, policy) = (self.models, self.policy);
-        for ((v, f), stranded) in self
-            .vessels
-            .iter_mut()
-            .zip(self.felt.iter_mut())
-            .zip(&self.stranded)
-        {
+        let work = |((v, f), stranded): ((&mut Vessel, &mut Felt), &bool)| {
             v.set_water(Water {
                 depth: f.local.depth_m,
                 section: f.local.section,
@@ -304,28 +316,77 @@ impl World {
                 }
             }
             v.external = [0.0, f.bank[0] + f.ships[0], f.bank[1] + f.ships[1]];
+        };
+        if self.vessels.len() >= PARALLEL_MIN_VESSELS {
+            self.vessels
+                .par_iter_mut()
+                .zip(self.felt.par_iter_mut())
+                .zip(self.stranded.par_iter())
+                .with_min_len(PARALLEL_CHUNK)
+                .for_each(work);
+        } else {
+            self.vessels
+                .iter_mut()
+                .zip(self.felt.iter_mut())
+                .zip(&self.stranded)
+                .for_each(work);
         }
     }
 
     /// Stage 4: the helmsmen's orders.
     pub fn helm(&mut self) {
-        for (h, v) in self.helms.iter().zip(self.vessels.iter_mut()) {
-            h.orders(v);
+        let work = |(h, v): (&Helm, &mut Vessel)| h.orders(v);
+        if self.vessels.len() >= PARALLEL_MIN_VESSELS {
+            self.helms
+                .par_iter()
+                .zip(self.vessels.par_iter_mut())
+                .with_min_len(PARALLEL_CHUNK)
+                .for_each(work);
+        } else {
+            self.helms
+                .iter()
+                .zip(self.vessels.iter_mut())
+                .for_each(work);
         }
     }
 
     /// Stage 5: actuators and RK4 for every vessel, interaction forces held.
     pub fn integrate(&mut self) -> Result<(), Divergence> {
-        for (v, stranded) in self.vessels.iter_mut().zip(&self.stranded) {
+        let (dt, integrator) = (self.dt, self.integrator);
+        let work = |(v, stranded): (&mut Vessel, &bool)| {
             if *stranded {
                 v.state[3..].fill(0.0);
-                v.time += self.dt;
+                v.time += dt;
+                Ok(())
             } else {
-                v.advance(self.dt, self.integrator)?;
+                v.advance(dt, integrator)
             }
+        };
+        // Every vessel steps; the first divergence by vessel order is reported, whatever the
+        // threads did first.
+        let first = if self.vessels.len() >= PARALLEL_MIN_VESSELS {
+            self.vessels
+                .par_iter_mut()
+                .zip(self.stranded.par_iter())
+                .with_min_len(PARALLEL_CHUNK)
+                .map(work)
+                .enumerate()
+                .filter_map(|(i, r)| r.err().map(|e| (i, e)))
+                .min_by_key(|(i, _)| *i)
+        } else {
+            self.vessels
+                .iter_mut()
+                .zip(&self.stranded)
+                .map(work)
+                .enumerate()
+                .filter_map(|(i, r)| r.err().map(|e| (i, e)))
+                .min_by_key(|(i, _)| *i)
+        };
+        self.time += dt;
+        match first {
+            Some((_, e)) => Err(e),
+            None => Ok(()),
         }
-        self.time += self.dt;
-        Ok(())
     }
 
     /// Stage 6: grounding, bank contact, hull contact.
