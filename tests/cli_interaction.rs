@@ -467,6 +467,7 @@ fn bad_model_flags_exit_2() {
             ],
             "--squat",
         ),
+        (vec!["run", "--threads", "0"], "--threads"),
         (
             vec![
                 "interaction",
