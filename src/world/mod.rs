@@ -108,6 +108,8 @@ pub struct World {
     pub stranded: Vec<bool>,
     /// The candidate pairs of this step.
     pub broad: BroadPhase,
+    /// Each candidate pair's effect this step (workspace, in the pairs' order).
+    pub pair_out: Vec<PairEffect>,
     /// Time every stage into `stage_times` (off by default: reading the clock six times a step
     /// costs about as much as a small stage).
     pub profile: bool,
@@ -139,6 +141,7 @@ impl World {
             events: events::Log::new(n),
             stranded: vec![false; n],
             broad: BroadPhase::default(),
+            pair_out: Vec::new(),
             profile: false,
             stage_times: StageTimes::default(),
         };
@@ -203,8 +206,9 @@ impl World {
         }
     }
 
-    /// Stage 2: the broad phase, then ship-to-ship forces and blockage, pair by pair in a
-    /// fixed order.
+    /// Stage 2: the broad phase; then every candidate pair's blockage and ship-to-ship forces,
+    /// evaluated in parallel into the pair workspace, and summed into both vessels in the
+    /// pairs' fixed order.
     pub fn pairs(&mut self) {
         self.broad.update(self.vessels.iter().map(|v| {
             hull_box(
@@ -215,38 +219,24 @@ impl World {
                 INTERACTION_RANGE_L * v.ship.lpp,
             )
         }));
-        for pair in 0..self.broad.pairs.len() {
-            let (i, j) = self.broad.pairs[pair];
-            let (a, b) = (
-                hull(&self.vessels[i], &self.felt[i]),
-                hull(&self.vessels[j], &self.felt[j]),
-            );
-            // Blockage: the other ship's section, weighed by how much of it is alongside and,
-            // in open water, by how much of its beam lies within Barrass's width of influence
-            // (so that it fades in smoothly); in a channel it blocks the same cross-section.
-            for (own, other, k) in [(&a, &b, i), (&b, &a, j)] {
-                let lateral_share = match self.felt[k].local.section {
-                    Section::Channel { .. } => 1.0,
-                    Section::Open => {
-                        let fb = barrass::width_of_influence_m(
-                            self.vessels[k].ship.block_coefficient,
-                            own.beam,
-                        );
-                        let sp = ship_ship::lateral(own, other).abs();
-                        ((0.5 * fb + 0.5 * other.beam - sp) / other.beam).clamp(0.0, 1.0)
-                    }
-                };
-                self.felt[k].other_ships_area_m2 += lateral_share
-                    * ship_ship::alongside_fraction(own, other)
-                    * other.beam
-                    * other.draught;
-            }
-            if self.models.ship_ship == ShipShipModel::None {
-                continue;
-            }
-            let Some(p) = ship_ship::varyani(&a, &b, &self.models.varyani, self.policy) else {
-                continue;
-            };
+        let (vessels, felt) = (&self.vessels, &self.felt);
+        let (models, policy) = (self.models, self.policy);
+        let eval = |&(i, j): &(usize, usize)| pair_effect(vessels, felt, i, j, &models, policy);
+        if self.broad.pairs.len() >= PARALLEL_MIN_VESSELS {
+            self.broad
+                .pairs
+                .par_iter()
+                .with_min_len(PARALLEL_CHUNK)
+                .map(eval)
+                .collect_into_vec(&mut self.pair_out);
+        } else {
+            self.pair_out.clear();
+            self.pair_out.extend(self.broad.pairs.iter().map(eval));
+        }
+        for (&(i, j), out) in self.broad.pairs.iter().zip(&self.pair_out) {
+            self.felt[i].other_ships_area_m2 += out.area[0];
+            self.felt[j].other_ships_area_m2 += out.area[1];
+            let Some(p) = out.pair else { continue };
             let model = match p.kind {
                 Kind::Overtaking => Model::VaryaniOvertaking,
                 _ => Model::VaryaniEncounter,
@@ -421,6 +411,48 @@ impl World {
             let touching = along && ship_ship::lateral(&a, &b).abs() < 0.5 * (a.beam + b.beam);
             self.events.set_pair(i, j, touching, self.time, self.dt);
         }
+    }
+}
+
+/// What one pair does to its two vessels: the section each adds to the other's blockage, and
+/// the ship-to-ship forces.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PairEffect {
+    /// Section area added to [vessel i, vessel j]'s cross-section, m^2.
+    pub area: [f64; 2],
+    pub pair: Option<ship_ship::Pair>,
+}
+
+/// Evaluate pair (i, j) from the vessels' states and this step's water (read only).
+fn pair_effect(
+    vessels: &[Vessel],
+    felt: &[Felt],
+    i: usize,
+    j: usize,
+    models: &Models,
+    policy: ValidityPolicy,
+) -> PairEffect {
+    let (a, b) = (hull(&vessels[i], &felt[i]), hull(&vessels[j], &felt[j]));
+    // Blockage: the other ship's section, weighed by how much of it is alongside and, in open
+    // water, by how much of its beam lies within Barrass's width of influence (so that it fades
+    // in smoothly); in a channel it blocks the same cross-section.
+    let area = |own: &ship_ship::Hull, other: &ship_ship::Hull, k: usize| {
+        let lateral_share = match felt[k].local.section {
+            Section::Channel { .. } => 1.0,
+            Section::Open => {
+                let fb = barrass::width_of_influence_m(vessels[k].ship.block_coefficient, own.beam);
+                let sp = ship_ship::lateral(own, other).abs();
+                ((0.5 * fb + 0.5 * other.beam - sp) / other.beam).clamp(0.0, 1.0)
+            }
+        };
+        lateral_share * ship_ship::alongside_fraction(own, other) * other.beam * other.draught
+    };
+    PairEffect {
+        area: [area(&a, &b, i), area(&b, &a, j)],
+        pair: match models.ship_ship {
+            ShipShipModel::None => None,
+            ShipShipModel::Varyani => ship_ship::varyani(&a, &b, &models.varyani, policy),
+        },
     }
 }
 
