@@ -142,11 +142,7 @@ fn ninety_degree_bend() {
     assert!((near - 5.0).abs() < 1e-6, "{near}");
     // No bank lies inside the water: every piece is at least a radius from every centreline
     // point (sampled).
-    let to_segment = |p: [f64; 2], a: [f64; 2], b: [f64; 2]| {
-        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-        let t = (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / (dx * dx + dy * dy)).clamp(0.0, 1.0);
-        ((p[0] - a[0] - t * dx).powi(2) + (p[1] - a[1] - t * dy).powi(2)).sqrt()
-    };
+    let to_segment = narrows::fairway::point_segment;
     for b in &g.banks {
         for m in b.polyline() {
             let d = to_segment(m, [0.0, 0.0], [1000.0, 0.0]).min(to_segment(

@@ -289,7 +289,7 @@ pub(super) fn subtract(keep: &[(f64, f64)], t0: f64, t1: f64) -> Vec<(f64, f64)>
 }
 
 #[inline]
-pub(super) fn closest_on_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
+pub fn closest_on_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
     let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
     let l2 = dx * dx + dy * dy;
     let t = if l2 > 0.0 {

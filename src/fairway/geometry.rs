@@ -67,11 +67,8 @@ impl Corridor {
     /// positive to the right of the leg's direction).
     #[inline]
     fn project(&self, p: [f64; 2]) -> (f64, f64, f64) {
-        let (px, py) = (p[0] - self.a[0], p[1] - self.a[1]);
-        let t = (px * self.d[0] + py * self.d[1]).clamp(0.0, self.len);
-        let (qx, qy) = (self.a[0] + t * self.d[0], self.a[1] + t * self.d[1]);
-        let off = -px * self.d[1] + py * self.d[0];
-        (((p[0] - qx).powi(2) + (p[1] - qy).powi(2)).sqrt(), t, off)
+        let (d2, t, off) = self.project2(p);
+        (d2.sqrt(), t, off)
     }
     /// As [`Self::project`], with the squared distance.
     #[inline]

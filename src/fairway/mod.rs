@@ -117,14 +117,7 @@ pub fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
 
 /// Distance from a point to a segment, m.
 pub fn point_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
-    let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-    let l2 = dx * dx + dy * dy;
-    let t = if l2 > 0.0 {
-        (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    dist(p, [a[0] + t * dx, a[1] + t * dy])
+    dist(p, bank::closest_on_segment(p, a, b))
 }
 
 /// Nodes closer than this are the same place twice, m.

@@ -489,10 +489,7 @@ impl Scenario {
         }
         if let Waterway::Fairway(w) = waterway {
             let at = waterway.sense(spec.x_m, spec.y_m, psi);
-            let side_out = at.banks.iter().flatten().any(|b| {
-                b.distance_to_toe_m + b.slope * (at.depth_m - ship.draught) <= 0.5 * ship.beam
-            });
-            if !at.navigable || side_out {
+            if at.side_on_bank(ship.beam, ship.draught) {
                 return Err(InputError::new(
                     src,
                     k("x_m"),

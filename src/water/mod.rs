@@ -102,6 +102,21 @@ pub struct Local {
     pub navigable: bool,
 }
 
+impl Local {
+    /// Whether a hull of `beam` with its keel at `keel_depth_m` below the surface has its side
+    /// on a bank: some bank's toe distance, plus the slope's run from the bottom up to the
+    /// keel, is within half the beam; or the point is off the navigable water.
+    pub fn side_on_bank(&self, beam: f64, keel_depth_m: f64) -> bool {
+        let keel_rise = (self.depth_m - keel_depth_m).max(0.0);
+        !self.navigable
+            || self
+                .banks
+                .iter()
+                .flatten()
+                .any(|b| b.distance_to_toe_m + b.slope * keel_rise <= 0.5 * beam)
+    }
+}
+
 impl Waterway {
     /// The depth at a point, m (a fairway's nearest leg; infinite off every fairway).
     pub fn depth_at(&self, north: f64, east: f64) -> f64 {

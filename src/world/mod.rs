@@ -389,13 +389,7 @@ impl World {
                 .set(i, EventKind::Grounding, f.ukc_m <= 0.0, self.time, self.dt);
             // The side reaches a bank at the keel's depth: the toe, plus the slope's run from the
             // bottom up to the keel. Off the fairway counts as on the bank.
-            let keel_rise = (f.local.depth_m - v.sensed.teff).max(0.0);
-            let bank = !f.local.navigable
-                || f.local
-                    .banks
-                    .iter()
-                    .flatten()
-                    .any(|b| b.distance_to_toe_m + b.slope * keel_rise <= 0.5 * v.ship.beam);
+            let bank = f.local.side_on_bank(v.ship.beam, v.sensed.teff);
             self.events
                 .set(i, EventKind::BankContact, bank, self.time, self.dt);
             self.stranded[i] |= bank;
