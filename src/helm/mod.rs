@@ -1,10 +1,14 @@
 //! Helmsmen: what orders the rudder and the engine (design.md step 5).
 //!
-//! This issue's helmsmen are scripted: none (the initial orders hold), constant orders, and the
-//! proportional-derivative heading keeper of thesis section 4.2.2 ([`pd`]). Guidance along a
-//! route and collision avoidance come with the traffic issues, behind the same [`Helm::orders`].
+//! Scripted helmsmen: none (the initial orders hold), constant orders, and the
+//! proportional-derivative heading keeper of thesis section 4.2.2 ([`pd`]); and the traffic's
+//! route helmsman ([`route`]: line-of-sight guidance [`los`], the PD keeper on its course, PI
+//! speed control [`speed`]). Collision avoidance comes later, behind the same [`Helm::orders`].
 
+pub mod los;
 pub mod pd;
+pub mod route;
+pub mod speed;
 
 use serde::{Deserialize, Serialize};
 
@@ -43,7 +47,7 @@ pub enum HelmSpec {
 }
 
 /// The rudder angle that keeps a vessel straight at its current speed and rpm in its water.
-fn neutral_rudder(vessel: &Vessel) -> Result<f64, String> {
+pub fn neutral_rudder(vessel: &Vessel) -> Result<f64, String> {
     straight_course(
         &vessel.ship,
         &vessel.coefficients,
@@ -62,11 +66,12 @@ fn neutral_rudder(vessel: &Vessel) -> Result<f64, String> {
 }
 
 /// A helmsman at work.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum Helm {
     None,
     Constant { rudder: f64, rps: Option<f64> },
     PdHeading(pd::HeadingKeeper),
+    Route(route::RouteFollower),
 }
 
 impl Helm {
@@ -96,8 +101,8 @@ impl Helm {
         })
     }
 
-    /// Give this step's orders to the vessel.
-    pub fn orders(&self, v: &mut Vessel) {
+    /// Give this step's orders (for a step of `dt` s) to the vessel.
+    pub fn orders(&mut self, v: &mut Vessel, dt: f64) {
         match self {
             Helm::None => {}
             Helm::Constant { rudder, rps } => {
@@ -109,6 +114,12 @@ impl Helm {
             Helm::PdHeading(k) => {
                 v.rudder_order = k.rudder_order(v.state[2], v.state[5], v.ship.rudder.max);
             }
+            Helm::Route(r) => r.orders(v, dt),
         }
+    }
+
+    /// Whether the helmsman has brought the vessel to the end of its route.
+    pub fn arrived(&self) -> bool {
+        matches!(self, Helm::Route(r) if r.arrived)
     }
 }

@@ -26,6 +26,8 @@
 //! (`felt`, `hulls`), reused every step, so a step allocates nothing.
 
 pub mod broad_phase;
+pub mod contact;
+pub mod domain;
 pub mod events;
 
 use std::time::{Duration, Instant};
@@ -325,16 +327,17 @@ impl World {
 
     /// Stage 4: the helmsmen's orders.
     pub fn helm(&mut self) {
-        let work = |(h, v): (&Helm, &mut Vessel)| h.orders(v);
+        let dt = self.dt;
+        let work = |(h, v): (&mut Helm, &mut Vessel)| h.orders(v, dt);
         if self.vessels.len() >= PARALLEL_MIN_VESSELS {
             self.helms
-                .par_iter()
+                .par_iter_mut()
                 .zip(self.vessels.par_iter_mut())
                 .with_min_len(PARALLEL_CHUNK)
                 .for_each(work);
         } else {
             self.helms
-                .iter()
+                .iter_mut()
                 .zip(self.vessels.iter_mut())
                 .for_each(work);
         }

@@ -18,6 +18,7 @@
 //! - A zero speed gives zero force: q = 0.5 rho V1 V2 B T (the moored-ship form of Varyani &
 //!   Vantorre 2006, with the passer's speed squared, is not implemented).
 
+pub mod colreg;
 pub mod varyani;
 
 use serde::{Deserialize, Serialize};

@@ -1,0 +1,154 @@
+//! Lookahead-based line-of-sight guidance along a polyline track (Lekkas & Fossen 2012,
+//! "Line-of-sight guidance for path following of marine vehicles"; Fossen 2011, Handbook of
+//! Marine Craft Hydrodynamics and Motion Control, section 10.3.2):
+//!
+//!   alpha_k = atan2(east_{k+1} - east_k, north_{k+1} - north_k)    the segment's direction
+//!   e = -(x - x_k) sin alpha_k + (y - y_k) cos alpha_k              cross-track error, + to starboard
+//!   chi_d = alpha_k + atan(-e / Delta)                              desired course
+//!
+//! with lookahead distance Delta. The segment switches to the next when the vessel is within
+//! the acceptance radius R of the segment's end, or has passed the end (its along-track
+//! distance exceeds the segment's length), so that a missed circle does not leave it chasing a
+//! point behind it. The route ends (arrival) when the last point is reached by the same rule.
+//!
+//! Choices (studies.md section 5 gives the ranges): Delta = 2 L and R = 2 L by default. The
+//! desired course is ordered as the heading (no crab-angle compensation: the cross-track term
+//! takes out a steady drift, as it is a proportional feedback on e).
+
+use crate::units::wrap_pi;
+
+/// A track to follow: points [north, east], m, and each segment's speed limit, m/s.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Track {
+    pub points: Vec<[f64; 2]>,
+    /// Speed limit of segment k (points k to k + 1), m/s (infinite: none).
+    pub speed_limit_m_s: Vec<f64>,
+}
+
+impl Track {
+    pub fn segments(&self) -> usize {
+        self.points.len().saturating_sub(1)
+    }
+
+    /// Length of segment k, m.
+    pub fn segment_length_m(&self, k: usize) -> f64 {
+        crate::fairway::dist(self.points[k], self.points[k + 1])
+    }
+
+    pub fn length_m(&self) -> f64 {
+        (0..self.segments()).map(|k| self.segment_length_m(k)).sum()
+    }
+}
+
+/// Guidance parameters, m.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Los {
+    pub lookahead_m: f64,
+    pub acceptance_m: f64,
+}
+
+/// Where a vessel is relative to its track, and where to steer.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Guidance {
+    /// Desired course, rad from north.
+    pub course: f64,
+    /// Cross-track error, m (positive: the vessel is to starboard of the track).
+    pub cross_track_m: f64,
+    /// Distance from the vessel's projection to the segment's end, m.
+    pub to_go_m: f64,
+    /// The segment steered along.
+    pub segment: usize,
+    /// The last point has been reached.
+    pub arrived: bool,
+}
+
+/// Along-track and cross-track position of `p` on segment k: (s, e, length, alpha).
+fn project(track: &Track, k: usize, p: [f64; 2]) -> (f64, f64, f64, f64) {
+    let (a, b) = (track.points[k], track.points[k + 1]);
+    let (dn, de) = (b[0] - a[0], b[1] - a[1]);
+    let len = (dn * dn + de * de).sqrt();
+    let alpha = de.atan2(dn);
+    let (s, c) = (de / len, dn / len);
+    let (x, y) = (p[0] - a[0], p[1] - a[1]);
+    (x * c + y * s, -x * s + y * c, len, alpha)
+}
+
+impl Los {
+    /// Guidance from segment `segment` on (switching on as the segments are reached).
+    pub fn guide(&self, track: &Track, mut segment: usize, p: [f64; 2]) -> Guidance {
+        let last = track.segments() - 1;
+        loop {
+            let (s, e, len, alpha) = project(track, segment, p);
+            let end = track.points[segment + 1];
+            let reached = crate::fairway::dist(p, end) <= self.acceptance_m || s >= len;
+            if reached && segment < last {
+                segment += 1;
+                continue;
+            }
+            return Guidance {
+                course: wrap_pi(alpha + (-e / self.lookahead_m).atan()),
+                cross_track_m: e,
+                to_go_m: (len - s).max(0.0),
+                segment,
+                arrived: reached,
+            };
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::FRAC_PI_2;
+
+    fn track() -> Track {
+        Track {
+            points: vec![[0.0, 0.0], [1000.0, 0.0], [1000.0, 1000.0]],
+            speed_limit_m_s: vec![5.0, 3.0],
+        }
+    }
+
+    #[test]
+    fn on_the_track_steers_along_it_and_off_it_steers_back() {
+        let l = Los {
+            lookahead_m: 200.0,
+            acceptance_m: 100.0,
+        };
+        let t = track();
+        let g = l.guide(&t, 0, [100.0, 0.0]);
+        assert_eq!((g.segment, g.course, g.cross_track_m), (0, 0.0, 0.0));
+        assert!((g.to_go_m - 900.0).abs() < 1e-12);
+        // 200 m to starboard (east) of a northbound track, lookahead 200 m: 45 deg to port.
+        let g = l.guide(&t, 0, [100.0, 200.0]);
+        assert!((g.cross_track_m - 200.0).abs() < 1e-12);
+        assert!((g.course + std::f64::consts::FRAC_PI_4).abs() < 1e-12);
+        // Mirror: to port, steer to starboard by the same angle.
+        let m = l.guide(&t, 0, [100.0, -200.0]);
+        assert!((m.course + g.course).abs() < 1e-12);
+        // Far off, the course tends to straight at the track (90 deg).
+        let far = l.guide(&t, 0, [100.0, -1e7]);
+        assert!((far.course - FRAC_PI_2).abs() < 1e-4);
+    }
+
+    #[test]
+    fn segments_switch_within_the_acceptance_radius_or_past_the_end() {
+        let l = Los {
+            lookahead_m: 200.0,
+            acceptance_m: 100.0,
+        };
+        let t = track();
+        assert_eq!(l.guide(&t, 0, [890.0, 0.0]).segment, 0);
+        let g = l.guide(&t, 0, [910.0, 0.0]);
+        assert_eq!(g.segment, 1);
+        // On the eastbound leg, 90 m south of its line (to starboard of it): steer north of
+        // east.
+        assert!((g.cross_track_m - 90.0).abs() < 1e-9);
+        assert!(g.course < FRAC_PI_2);
+        // Past the end of segment 0 but outside the circle: switched all the same.
+        assert_eq!(l.guide(&t, 0, [1200.0, -300.0]).segment, 1);
+        // The last point: arrived within R, not before.
+        assert!(!l.guide(&t, 1, [1000.0, 880.0]).arrived);
+        assert!(l.guide(&t, 1, [1000.0, 920.0]).arrived);
+        assert!((t.length_m() - 2000.0).abs() < 1e-12);
+    }
+}

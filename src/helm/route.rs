@@ -1,0 +1,149 @@
+//! A helmsman who follows a route: line-of-sight guidance along the route's lane ([`los`]),
+//! the PD heading keeper of thesis section 4.2.2 ([`pd`]) on the guidance's course, and PI
+//! speed control through the revolutions ([`speed`]) to the route's speed limits.
+//!
+//! Choice: the desired speed is the vessel's service speed, held to the speed limit of the
+//! segment it is on and of every later segment that starts within the slow-down distance
+//! ([`RouteHelmSpec::slow_down_l`] ship lengths, 8 L by default: a loaded ship needs about that
+//! to lose a few knots with the engine eased), so that it enters a slower reach at that
+//! reach's speed rather than braking inside it.
+
+use std::sync::Arc;
+
+use serde::{Deserialize, Serialize};
+
+use super::los::{Los, Track};
+use super::pd::{self, HeadingKeeper};
+use super::speed::{self, SpeedPi};
+use crate::ship::Vessel;
+
+/// The route helmsman's settings, as a traffic scenario gives them (`[traffic.helm]`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RouteHelmSpec {
+    /// Lookahead distance of the guidance, ship lengths.
+    #[serde(default = "two")]
+    pub lookahead_l: f64,
+    /// Waypoint acceptance radius, ship lengths.
+    #[serde(default = "two")]
+    pub acceptance_l: f64,
+    /// Heading keeper's proportional gain, rad/rad.
+    #[serde(default = "pd::default_kp")]
+    pub kp: f64,
+    /// Heading keeper's derivative gain, s.
+    #[serde(default = "pd::default_kd_s")]
+    pub kd_s: f64,
+    /// Speed controller's integral time, s.
+    #[serde(default = "default_ti")]
+    pub speed_ti_s: f64,
+    /// Distance ahead at which a lower speed limit is taken up, ship lengths.
+    #[serde(default = "default_slow_down")]
+    pub slow_down_l: f64,
+}
+
+fn two() -> f64 {
+    2.0
+}
+fn default_ti() -> f64 {
+    speed::DEFAULT_TI_S
+}
+fn default_slow_down() -> f64 {
+    8.0
+}
+
+impl Default for RouteHelmSpec {
+    fn default() -> Self {
+        RouteHelmSpec {
+            lookahead_l: two(),
+            acceptance_l: two(),
+            kp: pd::default_kp(),
+            kd_s: pd::default_kd_s(),
+            speed_ti_s: default_ti(),
+            slow_down_l: default_slow_down(),
+        }
+    }
+}
+
+/// A route helmsman at work.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RouteFollower {
+    pub track: Arc<Track>,
+    /// The segment steered along.
+    pub segment: usize,
+    pub los: Los,
+    pub heading: HeadingKeeper,
+    pub speed: SpeedPi,
+    /// The speed the vessel sails at where no limit holds it, m/s.
+    pub service_speed_m_s: f64,
+    pub slow_down_m: f64,
+    /// The last cross-track error, m (positive: to starboard of the lane).
+    pub cross_track_m: f64,
+    /// The route's end has been reached.
+    pub arrived: bool,
+}
+
+impl RouteFollower {
+    /// The helmsman of a vessel that has just entered its track, sailing at its initial surge
+    /// speed with its initial revolutions; `neutral` is its neutral rudder angle, rad.
+    pub fn new(
+        track: Arc<Track>,
+        spec: &RouteHelmSpec,
+        vessel: &Vessel,
+        service_speed_m_s: f64,
+        neutral: f64,
+    ) -> RouteFollower {
+        let l = vessel.ship.lpp;
+        let mut speed = SpeedPi::new(vessel.state[3], vessel.rps);
+        speed.ti_s = spec.speed_ti_s;
+        RouteFollower {
+            track,
+            segment: 0,
+            los: Los {
+                lookahead_m: spec.lookahead_l * l,
+                acceptance_m: spec.acceptance_l * l,
+            },
+            heading: HeadingKeeper {
+                heading: vessel.state[2],
+                kp: spec.kp,
+                kd_s: spec.kd_s,
+                neutral,
+            },
+            speed,
+            service_speed_m_s,
+            slow_down_m: spec.slow_down_l * l,
+            cross_track_m: 0.0,
+            arrived: false,
+        }
+    }
+
+    /// The desired speed on `segment` with `to_go_m` left of it (see the module's choice).
+    pub fn desired_speed(&self, segment: usize, to_go_m: f64) -> f64 {
+        let t = &*self.track;
+        let mut u = self.service_speed_m_s.min(t.speed_limit_m_s[segment]);
+        let mut ahead = to_go_m;
+        for k in segment + 1..t.segments() {
+            if ahead > self.slow_down_m {
+                break;
+            }
+            u = u.min(t.speed_limit_m_s[k]);
+            ahead += t.segment_length_m(k);
+        }
+        u
+    }
+
+    /// This step's rudder and revolutions orders.
+    pub fn orders(&mut self, v: &mut Vessel, dt: f64) {
+        let g = self
+            .los
+            .guide(&self.track, self.segment, [v.state[0], v.state[1]]);
+        self.segment = g.segment;
+        self.cross_track_m = g.cross_track_m;
+        self.arrived |= g.arrived;
+        self.heading.heading = g.course;
+        v.rudder_order = self
+            .heading
+            .rudder_order(v.state[2], v.state[5], v.ship.rudder.max);
+        let u_d = self.desired_speed(g.segment, g.to_go_m);
+        v.rps_order = self.speed.order(u_d, v.state[3], dt, v.ship.max_rps);
+    }
+}

@@ -1,0 +1,100 @@
+//! PI speed control through the propeller revolutions:
+//!
+//!   n* = n_ff(U_d) + Kp (e + (1/Ti) integral e dt),    e = U_d - u,    0 <= n* <= n_max
+//!
+//! The feedforward is the revolutions that held the vessel's speed when it entered the world
+//! (its self-propulsion point, n0 at U0), scaled with the desired speed, n_ff = n0 U_d / U0:
+//! thrust goes as n^2 and resistance about as U^2, so n is about proportional to U. The
+//! integral takes up what the proportion misses (shallower water, a squatting hull).
+//!
+//! Choices: Kp = n0 / U0 (the feedforward's own slope: 1 m/s of error adds the revolutions of
+//! 1 m/s) and Ti = 60 s, slower than the ship's surge response so the loop does not overshoot;
+//! the integral is frozen while the order is at a limit (conditional-integration
+//! anti-windup). Ahead revolutions only: a vessel slows by easing the engine, not by going
+//! astern.
+
+/// A PI speed controller, in revolutions per second and m/s.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpeedPi {
+    /// Feedforward slope n0 / U0, rev/s per m/s.
+    pub ff_rps_per_m_s: f64,
+    /// Proportional gain, rev/s per m/s.
+    pub kp_rps_per_m_s: f64,
+    /// Integral time, s.
+    pub ti_s: f64,
+    /// The integral of the speed error, m.
+    pub integral_m: f64,
+}
+
+/// Default integral time of [`SpeedPi`], s.
+pub const DEFAULT_TI_S: f64 = 60.0;
+
+impl SpeedPi {
+    /// The controller of a vessel that holds `u0` m/s with `n0` rev/s.
+    pub fn new(u0: f64, n0: f64) -> SpeedPi {
+        let slope = if u0 > 0.0 { n0 / u0 } else { 0.0 };
+        SpeedPi {
+            ff_rps_per_m_s: slope,
+            kp_rps_per_m_s: slope,
+            ti_s: DEFAULT_TI_S,
+            integral_m: 0.0,
+        }
+    }
+
+    /// The revolutions to order for desired speed `u_d` at surge speed `u`, over a step of
+    /// `dt` s, within [0, `max_rps`].
+    pub fn order(&mut self, u_d: f64, u: f64, dt: f64, max_rps: f64) -> f64 {
+        let e = u_d - u;
+        let raw = |i: f64| self.ff_rps_per_m_s * u_d + self.kp_rps_per_m_s * (e + i / self.ti_s);
+        let next = self.integral_m + e * dt;
+        let n = raw(next);
+        if (0.0..=max_rps).contains(&n) {
+            self.integral_m = next;
+            n
+        } else {
+            raw(self.integral_m).clamp(0.0, max_rps)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn at_the_set_speed_the_feedforward_and_no_more() {
+        let mut c = SpeedPi::new(5.0, 1.0);
+        assert_eq!(c.order(5.0, 5.0, 0.1, 2.0), 1.0);
+        assert_eq!(c.order(2.5, 2.5, 0.1, 2.0), 0.5);
+        assert_eq!(c.integral_m, 0.0);
+        // Zero desired speed at rest: stopped engine.
+        assert_eq!(c.order(0.0, 0.0, 0.1, 2.0), 0.0);
+    }
+
+    #[test]
+    fn too_slow_orders_more_and_integrates_within_limits_only() {
+        let mut c = SpeedPi::new(5.0, 1.0);
+        let n = c.order(5.0, 4.0, 1.0, 2.0);
+        // 1 + 0.2 (1 + 1/60)
+        assert!((n - (1.0 + 0.2 * (1.0 + 1.0 / 60.0))).abs() < 1e-12);
+        assert_eq!(c.integral_m, 1.0);
+        // Far too slow: the order saturates and the integral holds.
+        let n = c.order(5.0, -20.0, 1.0, 2.0);
+        assert_eq!((n, c.integral_m), (2.0, 1.0));
+        // Too fast: never astern.
+        assert_eq!(c.order(1.0, 30.0, 1.0, 2.0), 0.0);
+    }
+
+    #[test]
+    fn the_loop_settles_on_a_first_order_surge() {
+        // du/dt = (k n - u) / tau with k = 4.5 (so the feedforward is 10 % short): the
+        // integral brings u to the set speed.
+        let mut c = SpeedPi::new(5.0, 1.0);
+        let (mut u, tau, k, dt) = (3.0, 40.0, 4.5, 0.1);
+        for _ in 0..60_000 {
+            let n = c.order(5.0, u, dt, 2.0);
+            u += dt * (k * n - u) / tau;
+        }
+        assert!((u - 5.0).abs() < 1e-3, "{u}");
+    }
+}

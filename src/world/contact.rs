@@ -1,0 +1,87 @@
+//! Hull-to-hull contact from hull outlines (parry2d convex polygons), tested only on the
+//! broad phase's close pairs.
+//!
+//! Choice: the waterline outline is a pentagon, the parallel body from the stern to 0.3 L
+//! forward of midships and a bow tapering to a point at the forward perpendicular:
+//! (-L/2, -B/2), (0.3 L, -B/2), (L/2, 0), (0.3 L, B/2), (-L/2, B/2) in body axes (x forward, y
+//! starboard). It is convex, so parry2d's GJK answers exactly; a rectangle would call a bow
+//! passing close by a shoulder a contact.
+
+use parry2d_f64::math::{Pose, Vector};
+use parry2d_f64::query;
+use parry2d_f64::shape::ConvexPolygon;
+
+use crate::interaction::ship_ship::Hull;
+
+/// The outline of a hull of length `lpp` and beam `beam`, in body axes.
+pub fn outline(lpp: f64, beam: f64) -> ConvexPolygon {
+    let (l, b) = (0.5 * lpp, 0.5 * beam);
+    // Counter-clockwise in parry2d's (x, y) = (forward, starboard) plane.
+    let points = vec![
+        Vector::new(-l, -b),
+        Vector::new(0.6 * l, -b),
+        Vector::new(l, 0.0),
+        Vector::new(0.6 * l, b),
+        Vector::new(-l, b),
+    ];
+    ConvexPolygon::from_convex_polyline(points).expect("a pentagon of positive size is convex")
+}
+
+/// Whether the outlines of two hulls overlap. The earth frame (x north, y east, heading
+/// clockwise from north) is a right-handed (x, y) plane with the heading as its angle, so a
+/// pose is (x, y, psi).
+pub fn touching(a: &Hull, b: &Hull) -> bool {
+    // The bounding circles first: most candidate pairs are far apart.
+    let (dx, dy) = (b.x - a.x, b.y - a.y);
+    let reach = 0.5 * (a.lpp.hypot(a.beam) + b.lpp.hypot(b.beam));
+    if dx * dx + dy * dy > reach * reach {
+        return false;
+    }
+    let pa = Pose::new(Vector::new(a.x, a.y), a.psi);
+    let pb = Pose::new(Vector::new(b.x, b.y), b.psi);
+    query::intersection_test(&pa, &outline(a.lpp, a.beam), &pb, &outline(b.lpp, b.beam))
+        .is_ok_and(|r| r.intersecting)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn hull(x: f64, y: f64, psi_deg: f64) -> Hull {
+        Hull {
+            x,
+            y,
+            psi: psi_deg.to_radians(),
+            speed: 1.0,
+            lpp: 120.0,
+            beam: 20.0,
+            draught: 8.0,
+            depth: 10.0,
+        }
+    }
+
+    #[test]
+    fn side_by_side_touch_at_the_sum_of_half_beams() {
+        let a = hull(0.0, 0.0, 0.0);
+        assert!(touching(&a, &hull(0.0, 19.9, 0.0)));
+        assert!(!touching(&a, &hull(0.0, 20.1, 0.0)));
+        // Heading does not matter for a symmetric pair turned together.
+        assert!(touching(&hull(0.0, 0.0, 90.0), &hull(-19.9, 0.0, 90.0)));
+        assert!(!touching(&hull(0.0, 0.0, 90.0), &hull(-20.1, 0.0, 90.0)));
+    }
+
+    #[test]
+    fn the_bow_is_pointed() {
+        // Bow to bow on one line: the points meet at a separation of L.
+        let a = hull(0.0, 0.0, 0.0);
+        assert!(touching(&a, &hull(119.9, 0.0, 180.0)));
+        assert!(!touching(&a, &hull(120.1, 0.0, 180.0)));
+        // Bow meeting the other's bow shoulder, offset half a beam: the taper keeps them
+        // apart where rectangles would touch (bow tip at 60 m, the other's shoulder reaching 36 m
+        // back from its bow, the taper at y = 10 - 10 * (x - 36) / 24 ...).
+        let b = hull(115.0, 15.0, 180.0);
+        assert!(!touching(&a, &b));
+        // A rectangle test would have said yes: |dx| < L and |dy| < B.
+        assert!((b.x - a.x).abs() < 120.0 && (b.y - a.y).abs() < 20.0);
+    }
+}
