@@ -5,6 +5,7 @@
 use std::path::PathBuf;
 
 use narrows::scenario::Scenario;
+use narrows::world::EventKind;
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fairways")
@@ -61,7 +62,18 @@ fn bundled_fairway_scenarios_run() {
         let p = root().join(case);
         let runs = Scenario::load(&p).unwrap().run_vessels().unwrap();
         let w = &runs[0].world;
-        assert!(w.events.events.is_empty(), "{case}: {:?}", w.events.events);
+        // No contact, no grounding; one near miss each. The Kiel Canal's meeting passes 80 m
+        // apart, inside the thesis ship's Fujii harbour domain (0.8 L = 96 m abeam). In the
+        // outer channel the PD helmsmen hold headings, not lanes: the ships start 150 m apart
+        // and drift to about 50 m by the time they meet.
+        let near_misses = 1;
+        let kinds: Vec<_> = w.events.events.iter().map(|e| e.kind).collect();
+        assert_eq!(
+            kinds,
+            vec![EventKind::NearMiss; near_misses],
+            "{case}: {:?}",
+            w.events.events
+        );
         // Both fairways have an origin: the series give latitude and longitude.
         let csv = runs[0].series[0].csv();
         assert!(

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 
 /// The models a run uses for each effect (a scenario's `[models]` table). The defaults are
 /// written here: Barrass 2004 squat, the Norrbin vertical-bank force, Varyani's ship-to-ship
-/// equations with the default choices of formulas.md 12.3.
+/// equations with the default choices of formulas.md 12.3, Fujii's harbour domain.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Models {
@@ -24,4 +24,7 @@ pub struct Models {
     pub ship_ship: ship_ship::ShipShipModel,
     #[serde(default)]
     pub varyani: ship_ship::varyani::Choices,
+    /// The ship domain whose violation is a near miss.
+    #[serde(default)]
+    pub domain: ship_ship::domain::Domain,
 }

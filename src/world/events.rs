@@ -1,15 +1,22 @@
-//! Events of a run (design.md step 7): grounding (UKC <= 0), bank contact and hull contact.
-//! Each is logged once when it starts, with the time it lasted; a run goes on through them,
-//! since a study wants to know how often and how long, not only whether.
+//! Events of a run (design.md step 7): grounding (UKC <= 0), bank contact, hull contact and
+//! near misses (ship-domain violations, [`super::domain`]). Each is logged once when it
+//! starts, with the time it lasted; a run goes on through them, since a study wants to know
+//! how often and how long, not only whether. Vessels are named by their world ids, which stay
+//! the same while vessels enter and leave.
+
+use std::collections::HashMap;
 
 use serde::Serialize;
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+use crate::interaction::ship_ship::colreg::Encounter;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum EventKind {
     Grounding,
     BankContact,
     HullContact,
+    NearMiss,
 }
 
 impl EventKind {
@@ -18,35 +25,49 @@ impl EventKind {
             EventKind::Grounding => "grounding",
             EventKind::BankContact => "bank_contact",
             EventKind::HullContact => "hull_contact",
+            EventKind::NearMiss => "near_miss",
         }
     }
+
+    pub const ALL: [EventKind; 4] = [
+        EventKind::Grounding,
+        EventKind::BankContact,
+        EventKind::HullContact,
+        EventKind::NearMiss,
+    ];
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Event {
     pub kind: EventKind,
-    /// The vessel (index), and the other one for a hull contact.
+    /// The vessel (world id), and the other one for a pair's event.
     pub vessel: usize,
     pub other: Option<usize>,
     pub start_s: f64,
     pub duration_s: f64,
+    /// Where it started, m [north, east] (the vessel's midship; for a pair, the midpoint).
+    pub position_m: [f64; 2],
+    /// For a pair's event, its encounter class when it started.
+    pub encounter: Option<Encounter>,
 }
 
 /// The events so far, and which are going on.
 #[derive(Debug, Clone, Default)]
 pub struct Log {
     pub events: Vec<Event>,
-    /// Index into `events` of the ongoing event per (vessel, kind), or per pair.
+    /// Index into `events` of the ongoing event per vessel (in world order) and kind.
     ongoing: Vec<[Option<usize>; 2]>,
-    ongoing_pairs: Vec<((usize, usize), usize)>,
+    /// Index into `events` of the ongoing event per (id, id, kind) of a pair.
+    ongoing_pairs: HashMap<(usize, usize, EventKind), usize>,
+    /// The pairs' events seen this step (workspace).
+    seen: Vec<(usize, usize, EventKind)>,
 }
 
 impl Log {
     pub fn new(vessels: usize) -> Log {
         Log {
-            events: Vec::new(),
             ongoing: vec![[None; 2]; vessels],
-            ongoing_pairs: Vec::new(),
+            ..Log::default()
         }
     }
 
@@ -57,45 +78,108 @@ impl Log {
         }
     }
 
-    /// Whether `kind` holds for a vessel at the end of a step of `dt` ending at `t`.
-    pub fn set(&mut self, vessel: usize, kind: EventKind, holds: bool, t: f64, dt: f64) {
-        let slot = &mut self.ongoing[vessel][Self::slot(kind)];
+    /// A vessel entered the world (at the end of the world order).
+    pub fn push_vessel(&mut self) {
+        self.ongoing.push([None; 2]);
+    }
+
+    /// Vessels left: keep the ones marked, in order.
+    pub fn retain_vessels(&mut self, keep: &[bool]) {
+        let mut k = keep.iter();
+        self.ongoing.retain(|_| *k.next().unwrap_or(&true));
+    }
+
+    /// Whether `kind` holds for the vessel at world index `index` (id `id`, at `position`) at
+    /// the end of a step of `dt` ending at `t`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn set(
+        &mut self,
+        index: usize,
+        id: usize,
+        kind: EventKind,
+        holds: bool,
+        t: f64,
+        dt: f64,
+        position_m: [f64; 2],
+    ) {
+        let slot = &mut self.ongoing[index][Self::slot(kind)];
         match (holds, *slot) {
             (true, Some(k)) => self.events[k].duration_s += dt,
             (true, None) => {
                 *slot = Some(self.events.len());
                 self.events.push(Event {
                     kind,
-                    vessel,
+                    vessel: id,
                     other: None,
                     start_s: t,
                     duration_s: 0.0,
+                    position_m,
+                    encounter: None,
                 });
             }
             (false, _) => *slot = None,
         }
     }
 
-    /// Whether two hulls touch at the end of a step.
-    pub fn set_pair(&mut self, i: usize, j: usize, holds: bool, t: f64, dt: f64) {
-        let pos = self.ongoing_pairs.iter().position(|(p, _)| *p == (i, j));
-        match (holds, pos) {
-            (true, Some(p)) => self.events[self.ongoing_pairs[p].1].duration_s += dt,
-            (true, None) => {
-                self.ongoing_pairs.push(((i, j), self.events.len()));
+    /// A pair's event (ids `a` < `b`) holds at the end of a step; `encounter` is asked only
+    /// when it starts. Pairs not reported between [`Log::begin_pairs`] and
+    /// [`Log::end_pairs`] have ended.
+    pub fn pair_holds(
+        &mut self,
+        (a, b): (usize, usize),
+        kind: EventKind,
+        t: f64,
+        dt: f64,
+        position_m: [f64; 2],
+        encounter: impl FnOnce() -> Encounter,
+    ) {
+        let key = (a, b, kind);
+        self.seen.push(key);
+        match self.ongoing_pairs.get(&key) {
+            Some(&k) => self.events[k].duration_s += dt,
+            None => {
+                self.ongoing_pairs.insert(key, self.events.len());
                 self.events.push(Event {
-                    kind: EventKind::HullContact,
-                    vessel: i,
-                    other: Some(j),
+                    kind,
+                    vessel: a,
+                    other: Some(b),
                     start_s: t,
                     duration_s: 0.0,
+                    position_m,
+                    encounter: Some(encounter()),
                 });
             }
-            (false, Some(p)) => {
-                self.ongoing_pairs.swap_remove(p);
-            }
-            (false, None) => {}
         }
+    }
+
+    pub fn begin_pairs(&mut self) {
+        self.seen.clear();
+    }
+
+    /// End the pairs' events that did not hold this step.
+    pub fn end_pairs(&mut self) {
+        if self.ongoing_pairs.len() != self.seen.len() {
+            let seen = &mut self.seen;
+            seen.sort_unstable_by_key(|&(a, b, k)| (a, b, k as u8));
+            self.ongoing_pairs.retain(|key, _| {
+                seen.binary_search_by_key(&(key.0, key.1, key.2 as u8), |&(a, b, k)| {
+                    (a, b, k as u8)
+                })
+                .is_ok()
+            });
+        }
+    }
+
+    /// How many events of each kind ([`EventKind::ALL`] order).
+    pub fn counts(&self) -> [usize; 4] {
+        let mut c = [0; 4];
+        for e in &self.events {
+            c[EventKind::ALL
+                .iter()
+                .position(|k| *k == e.kind)
+                .unwrap_or(0)] += 1;
+        }
+        c
     }
 }
 
@@ -110,14 +194,23 @@ mod tests {
             .into_iter()
             .enumerate()
         {
-            l.set(0, EventKind::Grounding, holds, k as f64, 1.0);
+            l.set(0, 7, EventKind::Grounding, holds, k as f64, 1.0, [0.0; 2]);
         }
         assert_eq!(l.events.len(), 2);
         assert_eq!((l.events[0].start_s, l.events[0].duration_s), (1.0, 2.0));
-        assert_eq!(l.events[1].start_s, 5.0);
-        l.set_pair(0, 1, true, 0.0, 1.0);
-        l.set_pair(0, 1, true, 1.0, 1.0);
-        assert_eq!(l.events.len(), 3);
+        assert_eq!((l.events[1].start_s, l.events[1].vessel), (5.0, 7));
+        for (t, holds) in [(0.0, true), (1.0, true), (2.0, false), (3.0, true)] {
+            l.begin_pairs();
+            if holds {
+                l.pair_holds((0, 1), EventKind::NearMiss, t, 1.0, [0.0; 2], || {
+                    Encounter::HeadOn
+                });
+            }
+            l.end_pairs();
+        }
+        assert_eq!(l.counts(), [2, 0, 0, 2]);
         assert_eq!(l.events[2].duration_s, 1.0);
+        assert_eq!(l.events[3].start_s, 3.0);
+        assert_eq!(l.events[3].encounter, Some(Encounter::HeadOn));
     }
 }

@@ -9,8 +9,13 @@
 //! 4. [`World::helm`]: each helmsman's orders;
 //! 5. [`World::integrate`]: hull, propeller, rudder and the interaction forces of this step held
 //!    constant through RK4;
-//! 6. [`World::events`]: grounding, bank contact and hull contact, each noted once when it
+//! 6. [`World::events`]: grounding, bank contact, hull contact (hull outlines, [`contact`]) and
+//!    near misses (the other ship's midship in a ship's domain), each noted once when it
 //!    starts, with the time spent in it.
+//!
+//! Vessels enter ([`World::insert`]) and leave ([`World::retain`]) between steps; each keeps
+//! the id it was given, and the world keeps them in the order they entered, so the pairs'
+//! order, and with it every sum, is the same on any machine.
 //!
 //! Choice: a vessel whose side reaches the bank (at its keel's depth) is stranded there: it
 //! stops and is no longer integrated, since the models have no contact forces and sailing on
@@ -27,7 +32,6 @@
 
 pub mod broad_phase;
 pub mod contact;
-pub mod domain;
 pub mod events;
 
 use std::time::{Duration, Instant};
@@ -93,9 +97,26 @@ pub struct StageTimes {
     pub steps: u64,
 }
 
+/// How the candidate pairs of the steps so far came out, in pair-steps.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
+pub struct PairCounts {
+    /// Near-parallel, opposite headings: Varyani's encounter forces.
+    pub encounter: u64,
+    /// Near-parallel, same heading: Varyani's overtaking forces.
+    pub overtaking: u64,
+    /// Crossing headings: outside Varyani's equations, no force.
+    pub crossing: u64,
+    /// Parallel but beyond the models' reach (stagger or separation), no force.
+    pub out_of_range: u64,
+}
+
 /// A world of vessels in one waterway.
 #[derive(Debug, Clone)]
 pub struct World {
+    /// Each vessel's id (stable while vessels enter and leave), in world order.
+    pub ids: Vec<usize>,
+    /// The id the next vessel to enter gets.
+    pub next_id: usize,
     pub vessels: Vec<Vessel>,
     pub helms: Vec<Helm>,
     pub waterway: Waterway,
@@ -112,6 +133,7 @@ pub struct World {
     pub broad: BroadPhase,
     /// Each candidate pair's effect this step (workspace, in the pairs' order).
     pub pair_out: Vec<PairEffect>,
+    pub pair_counts: PairCounts,
     /// Time every stage into `stage_times` (off by default: reading the clock six times a step
     /// costs about as much as a small stage).
     pub profile: bool,
@@ -131,6 +153,8 @@ impl World {
         let local = waterway.sense(0.0, 0.0, 0.0);
         let n = vessels.len();
         let mut w = World {
+            ids: (0..n).collect(),
+            next_id: n,
             vessels,
             helms,
             waterway,
@@ -144,6 +168,7 @@ impl World {
             stranded: vec![false; n],
             broad: BroadPhase::default(),
             pair_out: Vec::new(),
+            pair_counts: PairCounts::default(),
             profile: false,
             stage_times: StageTimes::default(),
         };
@@ -152,6 +177,42 @@ impl World {
         w.pairs();
         w.per_vessel(0.0);
         w
+    }
+
+    /// A vessel enters the world (at the end of its order) with its helmsman; its water and
+    /// forces are sensed for its first record. Returns its id.
+    pub fn insert(&mut self, vessel: Vessel, helm: Helm) -> usize {
+        let id = self.next_id;
+        self.next_id += 1;
+        let local = self
+            .waterway
+            .sense(vessel.state[0], vessel.state[1], vessel.state[2]);
+        self.ids.push(id);
+        self.vessels.push(vessel);
+        self.helms.push(helm);
+        self.felt.push(Felt::empty(local));
+        self.stranded.push(false);
+        self.events.push_vessel();
+        id
+    }
+
+    /// Vessels leave the world: those with `keep[i]` false go, the others keep their order.
+    pub fn retain(&mut self, keep: &[bool]) {
+        fn retain<T>(v: &mut Vec<T>, keep: &[bool]) {
+            let mut k = keep.iter();
+            v.retain(|_| *k.next().unwrap_or(&true));
+        }
+        retain(&mut self.ids, keep);
+        retain(&mut self.vessels, keep);
+        retain(&mut self.helms, keep);
+        retain(&mut self.felt, keep);
+        retain(&mut self.stranded, keep);
+        self.events.retain_vessels(keep);
+    }
+
+    /// The world index of the vessel with id `id`, if it is in the world.
+    pub fn index_of(&self, id: usize) -> Option<usize> {
+        self.ids.binary_search(&id).ok()
     }
 
     /// One step of the world.
@@ -238,6 +299,13 @@ impl World {
         for (&(i, j), out) in self.broad.pairs.iter().zip(&self.pair_out) {
             self.felt[i].other_ships_area_m2 += out.area[0];
             self.felt[j].other_ships_area_m2 += out.area[1];
+            let c = &mut self.pair_counts;
+            match (out.pair, out.kind) {
+                (Some(p), _) if p.kind == Kind::Overtaking => c.overtaking += 1,
+                (Some(_), _) => c.encounter += 1,
+                (None, Kind::Crossing) => c.crossing += 1,
+                (None, _) => c.out_of_range += 1,
+            }
             let Some(p) = out.pair else { continue };
             let model = match p.kind {
                 Kind::Overtaking => Model::VaryaniOvertaking,
@@ -382,32 +450,44 @@ impl World {
         }
     }
 
-    /// Stage 6: grounding, bank contact, hull contact.
+    /// Stage 6: grounding, bank contact, hull contact, near misses.
     pub fn events(&mut self) {
-        let n = self.vessels.len();
-        for i in 0..n {
+        let (t, dt) = (self.time, self.dt);
+        for i in 0..self.vessels.len() {
             let v = &self.vessels[i];
             let f = &self.felt[i];
+            let (id, p) = (self.ids[i], [v.state[0], v.state[1]]);
             self.events
-                .set(i, EventKind::Grounding, f.ukc_m <= 0.0, self.time, self.dt);
+                .set(i, id, EventKind::Grounding, f.ukc_m <= 0.0, t, dt, p);
             // The side reaches a bank at the keel's depth: the toe, plus the slope's run from the
             // bottom up to the keel. Off the fairway counts as on the bank.
             let bank = f.local.side_on_bank(v.ship.beam, v.sensed.teff);
             self.events
-                .set(i, EventKind::BankContact, bank, self.time, self.dt);
+                .set(i, id, EventKind::BankContact, bank, t, dt, p);
             self.stranded[i] |= bank;
         }
-        // Hull contact, on the broad phase's pairs (hulls in contact are well within range).
-        for pair in 0..self.broad.pairs.len() {
-            let (i, j) = self.broad.pairs[pair];
+        // Hull contact and domains, on the broad phase's pairs (both are well within range).
+        let domain = self.models.domain;
+        self.events.begin_pairs();
+        for k in 0..self.broad.pairs.len() {
+            let (i, j) = self.broad.pairs[k];
             let (a, b) = (
                 hull(&self.vessels[i], &self.felt[i]),
                 hull(&self.vessels[j], &self.felt[j]),
             );
-            let along = ship_ship::alongside_fraction(&a, &b) > 0.0;
-            let touching = along && ship_ship::lateral(&a, &b).abs() < 0.5 * (a.beam + b.beam);
-            self.events.set_pair(i, j, touching, self.time, self.dt);
+            let ids = (self.ids[i], self.ids[j]);
+            let mid = [0.5 * (a.x + b.x), 0.5 * (a.y + b.y)];
+            let class = || ship_ship::colreg::classify(&a, &b);
+            if contact::touching(&a, &b) {
+                self.events
+                    .pair_holds(ids, EventKind::HullContact, t, dt, mid, class);
+            }
+            if domain.violated(&a, &b) || domain.violated(&b, &a) {
+                self.events
+                    .pair_holds(ids, EventKind::NearMiss, t, dt, mid, class);
+            }
         }
+        self.events.end_pairs();
     }
 }
 
@@ -417,6 +497,8 @@ impl World {
 pub struct PairEffect {
     /// Section area added to [vessel i, vessel j]'s cross-section, m^2.
     pub area: [f64; 2],
+    /// The pair's class by its headings.
+    pub kind: Kind,
     pub pair: Option<ship_ship::Pair>,
 }
 
@@ -446,6 +528,7 @@ fn pair_effect(
     };
     PairEffect {
         area: [area(&a, &b, i), area(&b, &a, j)],
+        kind: ship_ship::classify(&a, &b),
         pair: match models.ship_ship {
             ShipShipModel::None => None,
             ShipShipModel::Varyani => ship_ship::varyani(&a, &b, &models.varyani, policy),

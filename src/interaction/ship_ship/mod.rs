@@ -19,6 +19,7 @@
 //!   Vantorre 2006, with the passer's speed squared, is not implemented).
 
 pub mod colreg;
+pub mod domain;
 pub mod varyani;
 
 use serde::{Deserialize, Serialize};

@@ -14,7 +14,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::interaction::ship_ship::Hull;
+use super::Hull;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "snake_case")]
