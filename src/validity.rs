@@ -144,6 +144,14 @@ impl Exceedance {
             .collect::<Vec<_>>()
             .join(", ")
     }
+    /// Note an input found outside, if it is new and there is room.
+    fn add_input(&mut self, input: &'static str) {
+        if !self.inputs.contains(&Some(input))
+            && let Some(free) = self.inputs.iter_mut().find(|x| x.is_none())
+        {
+            *free = Some(input);
+        }
+    }
     pub fn first_input(&self) -> Option<&'static str> {
         self.inputs[0]
     }
@@ -162,11 +170,7 @@ impl ValidityTally {
         e.steps += 1;
         e.time_s += dt;
         for input in inputs {
-            if !e.inputs.contains(&Some(input))
-                && let Some(free) = e.inputs.iter_mut().find(|x| x.is_none())
-            {
-                *free = Some(input);
-            }
+            e.add_input(input);
         }
     }
     pub fn get(&self, model: Model) -> Exceedance {
@@ -178,6 +182,16 @@ impl ValidityTally {
             .iter()
             .map(|&m| (m, self.get(m)))
             .filter(|(_, e)| e.steps > 0)
+    }
+    /// Add another tally's exceedances to this one.
+    pub fn merge(&mut self, other: &ValidityTally) {
+        for (e, o) in self.slots.iter_mut().zip(&other.slots) {
+            e.steps += o.steps;
+            e.time_s += o.time_s;
+            for input in o.inputs.iter().flatten() {
+                e.add_input(input);
+            }
+        }
     }
     pub fn is_clean(&self) -> bool {
         self.exceeded().next().is_none()

@@ -1,4 +1,5 @@
-//! `narrows run`: a scenario file (manoeuvres, or vessels), its tables, figures and summary.
+//! `narrows run`: a scenario file (manoeuvres, vessels or traffic), its tables, figures and
+//! summary.
 
 use std::path::{Path, PathBuf};
 
@@ -6,7 +7,7 @@ use narrows::manoeuvre::report::Report;
 use narrows::record::csv::{write_atomic, write_track};
 use narrows::record::figures::{Figure, render};
 use narrows::scenario::run::{summary, summary_text};
-use narrows::scenario::{Scenario, plots};
+use narrows::scenario::{Scenario, plots, traffic_run};
 
 pub fn run_scenario(
     path: Option<PathBuf>,
@@ -23,7 +24,9 @@ pub fn run_scenario(
     for w in scenario.warnings() {
         eprintln!("warning: {w}");
     }
-    if scenario.file.vessels.is_empty() {
+    if scenario.file.traffic.is_some() {
+        traffic(&scenario, &dir, json)
+    } else if scenario.file.vessels.is_empty() {
         manoeuvres(&scenario, &dir, json, figures)
     } else {
         vessels(
@@ -87,6 +90,44 @@ fn vessels(scenario: &Scenario, dir: &Path, json: bool, figures: bool) -> anyhow
     if !figs.is_empty() {
         println!("figures: {}", dir.join("figures").display());
     }
+    println!("summary: {}", summary_path.display());
+    Ok(())
+}
+
+fn traffic(scenario: &Scenario, dir: &Path, json: bool) -> anyhow::Result<()> {
+    let name = &scenario.file.scenario.name;
+    let run = scenario.run_traffic()?;
+    let t = &run.traffic;
+    let files = [
+        ("tracks.csv", run.tracks_csv.clone()),
+        ("transits.csv", traffic_run::transits_csv(t)),
+        ("events.csv", traffic_run::events_csv(t)),
+    ];
+    let mut paths = Vec::new();
+    for (f, text) in &files {
+        let p = dir.join(f);
+        write_atomic(&p, text.as_bytes())?;
+        paths.push(p.display().to_string());
+    }
+    let all = serde_json::json!({
+        "scenario": name,
+        "description": scenario.file.scenario.description,
+        "warnings": scenario.warnings(),
+        "traffic": traffic_run::summary(&run),
+        "csv": paths,
+    });
+    let summary_path = dir.join("summary.json");
+    write_atomic(
+        &summary_path,
+        serde_json::to_string_pretty(&all)?.as_bytes(),
+    )?;
+    if json {
+        println!("{}", serde_json::to_string_pretty(&all)?);
+        return Ok(());
+    }
+    println!("scenario {name}: {}\n", scenario.file.scenario.description);
+    print!("{}", traffic_run::summary_text(&run));
+    println!("\ntables: {}", paths.join(", "));
     println!("summary: {}", summary_path.display());
     Ok(())
 }

@@ -135,7 +135,14 @@ impl Route {
     /// sailed, offset to starboard by its lane offset (by the segment normal; at a vertex, the
     /// two offset segments' ends are joined).
     pub fn track(&self, f: &Fairway) -> Vec<[f64; 2]> {
+        self.track_legs(f).0
+    }
+
+    /// The track's points, and for each of its segments (points k to k + 1) the fairway leg it
+    /// lies on (a join between two legs' offset lines belongs to the leg it leads into).
+    pub fn track_legs(&self, f: &Fairway) -> (Vec<[f64; 2]>, Vec<usize>) {
         let mut out: Vec<[f64; 2]> = Vec::new();
+        let mut legs = Vec::new();
         for r in &self.legs {
             let mut line = f.legs[r.leg].centreline.clone();
             if !r.forward {
@@ -148,11 +155,14 @@ impl Route {
                 for p in [w[0], w[1]] {
                     let q = [p[0] + right[0], p[1] + right[1]];
                     if out.last().is_none_or(|o| super::dist(*o, q) > 1e-6) {
+                        if !out.is_empty() {
+                            legs.push(r.leg);
+                        }
                         out.push(q);
                     }
                 }
             }
         }
-        out
+        (out, legs)
     }
 }

@@ -7,11 +7,15 @@
 //!   chi_d = alpha_k + atan(-e / Delta)                              desired course
 //!
 //! with lookahead distance Delta. The segment switches to the next when the vessel is within
-//! the acceptance radius R of the segment's end, or has passed the end (its along-track
-//! distance exceeds the segment's length), so that a missed circle does not leave it chasing a
-//! point behind it. The route ends (arrival) when the last point is reached by the same rule.
+//! the switching radius of the segment's end, or has passed the end (its along-track distance
+//! exceeds the segment's length), so that a missed circle does not leave it chasing a point
+//! behind it. The switching radius is the larger of the acceptance radius R and the wheel-over
+//! distance R_turn tan(|turn| / 2), the distance before a waypoint at which a ship turning on
+//! a circle of radius R_turn leaves the old line to arrive tangent to the new one. The route
+//! ends (arrival) when the last point is within R, or passed.
 //!
-//! Choices (studies.md section 5 gives the ranges): Delta = 2 L and R = 2 L by default. The
+//! Choices (studies.md section 5 gives the ranges): Delta = 2 L, R = 2 L and R_turn = 3 L (a
+//! tactical diameter of 6 L, a moderate-rudder turn in shallow water) by default. The
 //! desired course is ordered as the heading (no crab-angle compensation: the cross-track term
 //! takes out a steady drift, as it is a proportional feedback on e).
 
@@ -45,6 +49,8 @@ impl Track {
 pub struct Los {
     pub lookahead_m: f64,
     pub acceptance_m: f64,
+    /// Turning radius for the wheel-over distance, m.
+    pub turn_radius_m: f64,
 }
 
 /// Where a vessel is relative to its track, and where to steer.
@@ -80,7 +86,14 @@ impl Los {
         loop {
             let (s, e, len, alpha) = project(track, segment, p);
             let end = track.points[segment + 1];
-            let reached = crate::fairway::dist(p, end) <= self.acceptance_m || s >= len;
+            let mut radius = self.acceptance_m;
+            if segment < last {
+                let after = track.points[segment + 2];
+                let next = (after[1] - end[1]).atan2(after[0] - end[0]);
+                let turn = wrap_pi(next - alpha).abs();
+                radius = radius.max(self.turn_radius_m * (0.5 * turn).tan());
+            }
+            let reached = crate::fairway::dist(p, end) <= radius || s >= len;
             if reached && segment < last {
                 segment += 1;
                 continue;
@@ -113,6 +126,7 @@ mod tests {
         let l = Los {
             lookahead_m: 200.0,
             acceptance_m: 100.0,
+            turn_radius_m: 0.0,
         };
         let t = track();
         let g = l.guide(&t, 0, [100.0, 0.0]);
@@ -135,6 +149,7 @@ mod tests {
         let l = Los {
             lookahead_m: 200.0,
             acceptance_m: 100.0,
+            turn_radius_m: 0.0,
         };
         let t = track();
         assert_eq!(l.guide(&t, 0, [890.0, 0.0]).segment, 0);
@@ -150,5 +165,13 @@ mod tests {
         assert!(!l.guide(&t, 1, [1000.0, 880.0]).arrived);
         assert!(l.guide(&t, 1, [1000.0, 920.0]).arrived);
         assert!((t.length_m() - 2000.0).abs() < 1e-12);
+        // A 90 deg turn with a turning radius of 300 m: wheel over 300 tan(45 deg) = 300 m
+        // before the waypoint.
+        let w = Los {
+            turn_radius_m: 300.0,
+            ..l
+        };
+        assert_eq!(w.guide(&t, 0, [690.0, 0.0]).segment, 0);
+        assert_eq!(w.guide(&t, 0, [710.0, 0.0]).segment, 1);
     }
 }

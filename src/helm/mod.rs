@@ -15,6 +15,7 @@ use serde::{Deserialize, Serialize};
 use crate::ship::Vessel;
 use crate::ship::calibration::straight_course;
 use crate::units::{rad, rpm_to_rps};
+use crate::world::Felt;
 
 /// A helmsman, as a scenario file gives it (`[vessel.helm]`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
@@ -101,8 +102,9 @@ impl Helm {
         })
     }
 
-    /// Give this step's orders (for a step of `dt` s) to the vessel.
-    pub fn orders(&mut self, v: &mut Vessel, dt: f64) {
+    /// Give this step's orders (for a step of `dt` s) to the vessel, from what it felt of its
+    /// surroundings.
+    pub fn orders(&mut self, v: &mut Vessel, felt: &Felt, dt: f64) {
         match self {
             Helm::None => {}
             Helm::Constant { rudder, rps } => {
@@ -114,7 +116,7 @@ impl Helm {
             Helm::PdHeading(k) => {
                 v.rudder_order = k.rudder_order(v.state[2], v.state[5], v.ship.rudder.max);
             }
-            Helm::Route(r) => r.orders(v, dt),
+            Helm::Route(r) => r.orders(v, felt.ahead, dt),
         }
     }
 

@@ -7,6 +7,12 @@
 //! ([`RouteHelmSpec::slow_down_l`] ship lengths, 8 L by default: a loaded ship needs about that
 //! to lose a few knots with the engine eased), so that it enters a slower reach at that
 //! reach's speed rather than braking inside it.
+//!
+//! Keeping distance (car following, the least a traffic needs before collision avoidance):
+//! with a vessel ahead in its lane going its way, the desired speed is at most
+//! u_ahead + (gap - g_min) / T, with g_min = [`RouteHelmSpec::follow_gap_l`] ship lengths
+//! (2 L by default) and T = [`RouteHelmSpec::follow_time_s`] (120 s), never below zero: it
+//! closes a larger gap slowly and opens a smaller one.
 
 use std::sync::Arc;
 
@@ -16,6 +22,7 @@ use super::los::{Los, Track};
 use super::pd::{self, HeadingKeeper};
 use super::speed::{self, SpeedPi};
 use crate::ship::Vessel;
+use crate::world::Ahead;
 
 /// The route helmsman's settings, as a traffic scenario gives them (`[traffic.helm]`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -27,6 +34,9 @@ pub struct RouteHelmSpec {
     /// Waypoint acceptance radius, ship lengths.
     #[serde(default = "two")]
     pub acceptance_l: f64,
+    /// Turning radius for the wheel-over point before a turn, ship lengths.
+    #[serde(default = "three")]
+    pub turn_radius_l: f64,
     /// Heading keeper's proportional gain, rad/rad.
     #[serde(default = "pd::default_kp")]
     pub kp: f64,
@@ -39,10 +49,23 @@ pub struct RouteHelmSpec {
     /// Distance ahead at which a lower speed limit is taken up, ship lengths.
     #[serde(default = "default_slow_down")]
     pub slow_down_l: f64,
+    /// Smallest gap kept to a vessel ahead in the lane, ship lengths.
+    #[serde(default = "two")]
+    pub follow_gap_l: f64,
+    /// Time over which a gap is closed or opened, s.
+    #[serde(default = "default_follow_time")]
+    pub follow_time_s: f64,
+}
+
+fn default_follow_time() -> f64 {
+    120.0
 }
 
 fn two() -> f64 {
     2.0
+}
+fn three() -> f64 {
+    3.0
 }
 fn default_ti() -> f64 {
     speed::DEFAULT_TI_S
@@ -56,10 +79,13 @@ impl Default for RouteHelmSpec {
         RouteHelmSpec {
             lookahead_l: two(),
             acceptance_l: two(),
+            turn_radius_l: three(),
             kp: pd::default_kp(),
             kd_s: pd::default_kd_s(),
             speed_ti_s: default_ti(),
             slow_down_l: default_slow_down(),
+            follow_gap_l: two(),
+            follow_time_s: default_follow_time(),
         }
     }
 }
@@ -76,6 +102,8 @@ pub struct RouteFollower {
     /// The speed the vessel sails at where no limit holds it, m/s.
     pub service_speed_m_s: f64,
     pub slow_down_m: f64,
+    pub follow_gap_m: f64,
+    pub follow_time_s: f64,
     /// The last cross-track error, m (positive: to starboard of the lane).
     pub cross_track_m: f64,
     /// The route's end has been reached.
@@ -101,6 +129,7 @@ impl RouteFollower {
             los: Los {
                 lookahead_m: spec.lookahead_l * l,
                 acceptance_m: spec.acceptance_l * l,
+                turn_radius_m: spec.turn_radius_l * l,
             },
             heading: HeadingKeeper {
                 heading: vessel.state[2],
@@ -111,6 +140,8 @@ impl RouteFollower {
             speed,
             service_speed_m_s,
             slow_down_m: spec.slow_down_l * l,
+            follow_gap_m: spec.follow_gap_l * l,
+            follow_time_s: spec.follow_time_s,
             cross_track_m: 0.0,
             arrived: false,
         }
@@ -131,8 +162,8 @@ impl RouteFollower {
         u
     }
 
-    /// This step's rudder and revolutions orders.
-    pub fn orders(&mut self, v: &mut Vessel, dt: f64) {
+    /// This step's rudder and revolutions orders, keeping distance to `ahead`.
+    pub fn orders(&mut self, v: &mut Vessel, ahead: Option<Ahead>, dt: f64) {
         let g = self
             .los
             .guide(&self.track, self.segment, [v.state[0], v.state[1]]);
@@ -143,7 +174,11 @@ impl RouteFollower {
         v.rudder_order = self
             .heading
             .rudder_order(v.state[2], v.state[5], v.ship.rudder.max);
-        let u_d = self.desired_speed(g.segment, g.to_go_m);
+        let mut u_d = self.desired_speed(g.segment, g.to_go_m);
+        if let Some(a) = ahead {
+            let follow = a.speed_m_s + (a.gap_m - self.follow_gap_m) / self.follow_time_s;
+            u_d = u_d.min(follow.max(0.0));
+        }
         v.rps_order = self.speed.order(u_d, v.state[3], dt, v.ship.max_rps);
     }
 }

@@ -10,8 +10,8 @@
 //! Choices: Kp = n0 / U0 (the feedforward's own slope: 1 m/s of error adds the revolutions of
 //! 1 m/s) and Ti = 60 s, slower than the ship's surge response so the loop does not overshoot;
 //! the integral is frozen while the order is at a limit (conditional-integration
-//! anti-windup). Ahead revolutions only: a vessel slows by easing the engine, not by going
-//! astern.
+//! anti-windup). The order may go astern (down to -n_max) when the vessel is much faster than
+//! desired, as a helmsman stopping behind a stopped ship would.
 
 /// A PI speed controller, in revolutions per second and m/s.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -42,17 +42,17 @@ impl SpeedPi {
     }
 
     /// The revolutions to order for desired speed `u_d` at surge speed `u`, over a step of
-    /// `dt` s, within [0, `max_rps`].
+    /// `dt` s, within [-`max_rps`, `max_rps`].
     pub fn order(&mut self, u_d: f64, u: f64, dt: f64, max_rps: f64) -> f64 {
         let e = u_d - u;
         let raw = |i: f64| self.ff_rps_per_m_s * u_d + self.kp_rps_per_m_s * (e + i / self.ti_s);
         let next = self.integral_m + e * dt;
         let n = raw(next);
-        if (0.0..=max_rps).contains(&n) {
+        if (-max_rps..=max_rps).contains(&n) {
             self.integral_m = next;
             n
         } else {
-            raw(self.integral_m).clamp(0.0, max_rps)
+            raw(self.integral_m).clamp(-max_rps, max_rps)
         }
     }
 }
@@ -81,8 +81,9 @@ mod tests {
         // Far too slow: the order saturates and the integral holds.
         let n = c.order(5.0, -20.0, 1.0, 2.0);
         assert_eq!((n, c.integral_m), (2.0, 1.0));
-        // Too fast: never astern.
-        assert_eq!(c.order(1.0, 30.0, 1.0, 2.0), 0.0);
+        // Far too fast: full astern, and the integral holds.
+        assert_eq!(c.order(1.0, 30.0, 1.0, 2.0), -2.0);
+        assert_eq!(c.integral_m, 1.0);
     }
 
     #[test]

@@ -30,6 +30,8 @@
 
 pub mod plots;
 pub mod run;
+pub mod traffic;
+pub mod traffic_run;
 pub mod vessels;
 
 use std::path::{Path, PathBuf};
@@ -38,11 +40,13 @@ use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Checker, Error, InputError};
+use crate::fairway::Fairway;
 use crate::interaction::Models;
 use crate::manoeuvre::report::Report;
 use crate::manoeuvre::{self, Kind, Orders, Setup, Sources};
 use crate::ship::shallow::kijima::FactorSet;
 use crate::ship::{Integrator, ModelOptions, Ship, library};
+use crate::water::FairwayWater;
 
 use crate::units::kn_to_ms;
 use crate::validity::ValidityPolicy;
@@ -67,6 +71,8 @@ pub struct ScenarioFile {
     pub vessels: Vec<VesselSpec>,
     #[serde(default, rename = "variant")]
     pub variants: Vec<VariantSpec>,
+    #[serde(default)]
+    pub traffic: Option<traffic::TrafficSpec>,
     #[serde(default)]
     pub output: OutputSpec,
 }
@@ -154,24 +160,29 @@ impl Scenario {
         })?;
         let c = Checker { source };
         c.within("scenario.dt_s", file.scenario.dt_s, 1e-4, 5.0)?;
-        match (file.manoeuvres.is_empty(), file.vessels.is_empty()) {
-            (true, true) => {
+        let kinds = [
+            !file.manoeuvres.is_empty(),
+            !file.vessels.is_empty(),
+            file.traffic.is_some(),
+        ];
+        match kinds.iter().filter(|k| **k).count() {
+            0 => {
                 return Err(InputError::new(
                     source,
                     "manoeuvre",
                     "the scenario has nothing to run",
-                    "add [[manoeuvre]] tables (standard manoeuvres) or [[vessel]] tables (a run of vessels)",
+                    "add [[manoeuvre]] tables (standard manoeuvres), [[vessel]] tables (a run of vessels) or a [traffic] table",
                 ));
             }
-            (false, false) => {
+            1 => {}
+            _ => {
                 return Err(InputError::new(
                     source,
-                    "vessel",
-                    "the scenario has both [[manoeuvre]] and [[vessel]] tables",
-                    "put standard manoeuvres and vessel runs in separate scenario files",
+                    if kinds[2] { "traffic" } else { "vessel" },
+                    "the scenario has more than one of [[manoeuvre]], [[vessel]] and [traffic]",
+                    "put standard manoeuvres, vessel runs and traffic in separate scenario files",
                 ));
             }
-            _ => {}
         }
         check_name(source, "scenario.name", &file.scenario.name)?;
         for (i, m) in file.manoeuvres.iter().enumerate() {
@@ -248,6 +259,26 @@ impl Scenario {
                 e
             }
         })
+    }
+
+    /// The fairway of `[water] fairway`, if one is given, with its geometry.
+    pub fn load_fairway(&self) -> Result<Option<Arc<FairwayWater>>, InputError> {
+        let Some(path) = &self.file.water.fairway else {
+            return Ok(None);
+        };
+        let fw = Fairway::load(&self.base_dir.join(path)).map_err(|e| {
+            if e.field.is_empty() && e.problem.starts_with("cannot be read") {
+                InputError::new(
+                    &self.source,
+                    "water.fairway",
+                    format!("'{path}' {}", e.problem),
+                    "give the path of a fairway file, relative to the scenario",
+                )
+            } else {
+                e
+            }
+        })?;
+        Ok(Some(Arc::new(FairwayWater::new(fw))))
     }
 
     /// The bundled default scenario.

@@ -46,12 +46,11 @@ use serde::{Deserialize, Serialize};
 
 use super::{Scenario, check_name};
 use crate::error::{Checker, Error, InputError};
-use crate::fairway::Fairway;
 use crate::helm::{Helm, HelmSpec};
 use crate::interaction::squat::Formula;
 use crate::ship::{ModelOptions, Ship, Vessel, Water};
 use crate::units::{rad, rps_to_rpm};
-use crate::water::{FairwayWater, StraightChannel, Waterway};
+use crate::water::{StraightChannel, Waterway};
 use crate::world::World;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
@@ -355,24 +354,7 @@ impl Scenario {
                 })
                 .collect()
         };
-        let fairway = match &f.water.fairway {
-            Some(path) => {
-                let fw = Fairway::load(&self.base_dir.join(path)).map_err(|e| {
-                    if e.field.is_empty() && e.problem.starts_with("cannot be read") {
-                        InputError::new(
-                            src,
-                            "water.fairway",
-                            format!("'{path}' {}", e.problem),
-                            "give the path of a fairway file, relative to the scenario",
-                        )
-                    } else {
-                        e
-                    }
-                })?;
-                Some(Arc::new(FairwayWater::new(fw)))
-            }
-            None => None,
-        };
+        let fairway = self.load_fairway()?;
         for (variant, depth, depth_field) in variants {
             let waterway = match (&fairway, &f.water.channel) {
                 (Some(fw), _) => Waterway::Fairway(fw.clone()),

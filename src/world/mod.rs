@@ -17,11 +17,12 @@
 //! the id it was given, and the world keeps them in the order they entered, so the pairs'
 //! order, and with it every sum, is the same on any machine.
 //!
-//! Choice: a vessel whose side reaches the bank (at its keel's depth) is stranded there: it
-//! stops and is no longer integrated, since the models have no contact forces and sailing on
-//! through the bank would be meaningless. Grounding on the bottom (UKC <= 0, usually from squat)
-//! and hull contact are logged and the vessels sail on, as the thesis's overtaking does; a study
-//! counts them.
+//! Choice: a vessel whose side reaches the bank (at its keel's depth) is stranded there, and
+//! two vessels whose hulls touch are both stopped: they are no longer integrated, since the
+//! models have no contact forces and sailing on through a bank or another hull would be
+//! meaningless (the interaction regressions, far outside their boxes, can even diverge).
+//! Grounding on the bottom (UKC <= 0, usually from squat) is logged and the vessel sails on; a
+//! study counts it.
 //!
 //! The pair stage takes its candidates from the broad phase ([`broad_phase`]: hull boxes
 //! inflated by the interaction range in a parry2d bounding-volume hierarchy) and visits them in
@@ -70,6 +71,31 @@ pub struct Felt {
     pub other_ships_area_m2: f64,
     /// Under-keel clearance at the deepest point, m.
     pub ukc_m: f64,
+    /// The nearest vessel ahead in the same lane, going the same way, among the pairs.
+    pub ahead: Option<Ahead>,
+}
+
+/// A vessel ahead, as a helmsman keeping his distance sees it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ahead {
+    /// Stern to bow, m (negative: overlapping).
+    pub gap_m: f64,
+    /// Its speed along this vessel's heading, m/s.
+    pub speed_m_s: f64,
+}
+
+/// The vessel `other` as ahead of `own`: in front of its midship, within the sum of the two
+/// beams of its centreline (the same lane) and heading within 90 deg of its heading.
+pub fn ahead_of(own: &ship_ship::Hull, other: &ship_ship::Hull) -> Option<Ahead> {
+    let (s, c) = own.psi.sin_cos();
+    let (dx, dy) = (other.x - own.x, other.y - own.y);
+    let along = dx * c + dy * s;
+    let lateral = (-dx * s + dy * c).abs();
+    let cos_rel = (other.psi - own.psi).cos();
+    (along > 0.0 && lateral < own.beam + other.beam && cos_rel > 0.0).then_some(Ahead {
+        gap_m: along - 0.5 * (own.lpp + other.lpp),
+        speed_m_s: other.speed * cos_rel,
+    })
 }
 
 impl Felt {
@@ -81,6 +107,7 @@ impl Felt {
             pair: None,
             other_ships_area_m2: 0.0,
             ukc_m: f64::INFINITY,
+            ahead: None,
         }
     }
 }
@@ -127,7 +154,7 @@ pub struct World {
     pub time: f64,
     pub felt: Vec<Felt>,
     pub events: events::Log,
-    /// Vessels stranded on a bank (stopped, not integrated).
+    /// Vessels stopped by a contact, on a bank or with another hull (not integrated).
     pub stranded: Vec<bool>,
     /// The candidate pairs of this step.
     pub broad: BroadPhase,
@@ -299,6 +326,14 @@ impl World {
         for (&(i, j), out) in self.broad.pairs.iter().zip(&self.pair_out) {
             self.felt[i].other_ships_area_m2 += out.area[0];
             self.felt[j].other_ships_area_m2 += out.area[1];
+            for (k, a) in [(i, out.ahead[0]), (j, out.ahead[1])] {
+                let f = &mut self.felt[k];
+                if let Some(a) = a
+                    && f.ahead.is_none_or(|b| a.gap_m < b.gap_m)
+                {
+                    f.ahead = Some(a);
+                }
+            }
             let c = &mut self.pair_counts;
             match (out.pair, out.kind) {
                 (Some(p), _) if p.kind == Kind::Overtaking => c.overtaking += 1,
@@ -396,17 +431,19 @@ impl World {
     /// Stage 4: the helmsmen's orders.
     pub fn helm(&mut self) {
         let dt = self.dt;
-        let work = |(h, v): (&mut Helm, &mut Vessel)| h.orders(v, dt);
+        let work = |((h, v), f): ((&mut Helm, &mut Vessel), &Felt)| h.orders(v, f, dt);
         if self.vessels.len() >= PARALLEL_MIN_VESSELS {
             self.helms
                 .par_iter_mut()
                 .zip(self.vessels.par_iter_mut())
+                .zip(self.felt.par_iter())
                 .with_min_len(PARALLEL_CHUNK)
                 .for_each(work);
         } else {
             self.helms
                 .iter_mut()
                 .zip(self.vessels.iter_mut())
+                .zip(&self.felt)
                 .for_each(work);
         }
     }
@@ -481,6 +518,8 @@ impl World {
             if contact::touching(&a, &b) {
                 self.events
                     .pair_holds(ids, EventKind::HullContact, t, dt, mid, class);
+                self.stranded[i] = true;
+                self.stranded[j] = true;
             }
             if domain.violated(&a, &b) || domain.violated(&b, &a) {
                 self.events
@@ -499,6 +538,8 @@ pub struct PairEffect {
     pub area: [f64; 2],
     /// The pair's class by its headings.
     pub kind: Kind,
+    /// [j as ahead of i, i as ahead of j].
+    pub ahead: [Option<Ahead>; 2],
     pub pair: Option<ship_ship::Pair>,
 }
 
@@ -529,6 +570,7 @@ fn pair_effect(
     PairEffect {
         area: [area(&a, &b, i), area(&b, &a, j)],
         kind: ship_ship::classify(&a, &b),
+        ahead: [ahead_of(&a, &b), ahead_of(&b, &a)],
         pair: match models.ship_ship {
             ShipShipModel::None => None,
             ShipShipModel::Varyani => ship_ship::varyani(&a, &b, &models.varyani, policy),

@@ -1,0 +1,350 @@
+//! Traffic scenarios: a fairway, a fleet mix and streams of arrivals, for a duration.
+//!
+//! ```toml
+//! [scenario]
+//! name = "harbour-hour"
+//! dt_s = 0.2
+//! duration_s = 3600.0
+//!
+//! [water]
+//! fairway = "fairway.geojson"      # required
+//!
+//! [traffic]
+//! seed = 2026                      # master seed of the arrival draws (default 0)
+//! route_by = "time"                # or "distance" (the default)
+//! [traffic.helm]                   # route helmsman; these are the defaults
+//! lookahead_l = 2.0                # LOS lookahead, ship lengths
+//! acceptance_l = 2.0               # waypoint acceptance radius, ship lengths
+//! turn_radius_l = 3.0              # wheel over R tan(turn / 2) before a turn, ship lengths
+//! kp = 1.0                         # PD heading gains
+//! kd_s = 20.0
+//! speed_ti_s = 60.0                # PI speed integral time
+//! slow_down_l = 8.0                # a lower limit ahead is taken up this far before it
+//! follow_gap_l = 2.0               # smallest gap to a vessel ahead in the lane, ship lengths
+//! follow_time_s = 120.0            # time to close or open a gap
+//!
+//! [[traffic.fleet]]
+//! ship = "thesis"                  # bundled name or ship file
+//! name = "coaster"                 # label (default: the ship's name)
+//! weight = 3.0                     # share of the mix (default 1)
+//! speed_kn = 10.0                  # service speed (default: the ship's design speed)
+//!
+//! [[traffic.arrivals]]
+//! at = "sea"                       # the node they enter at: an entrance, or a berth
+//! per_hour = 6.0                   # Poisson; or times_s = [0.0, 600.0] (a schedule)
+//! to = [{ node = "berth-2", weight = 2.0 }, { node = "berth-3" }]
+//! fleet = ["coaster"]              # which fleet entries (default: all, by weight)
+//! ```
+
+use serde::{Deserialize, Serialize};
+
+use super::Scenario;
+use crate::error::{Checker, Error, InputError};
+use crate::fairway::route::{self, Cost};
+use crate::helm::route::RouteHelmSpec;
+use crate::ship::ModelOptions;
+use crate::traffic::{FleetEntry, Process, Setup, Stream, Traffic};
+use crate::units::kn_to_ms;
+use crate::water::Waterway;
+use crate::world::World;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrafficSpec {
+    #[serde(default)]
+    pub seed: u64,
+    #[serde(default)]
+    pub route_by: Cost,
+    #[serde(default)]
+    pub helm: RouteHelmSpec,
+    #[serde(default)]
+    pub fleet: Vec<FleetSpec>,
+    #[serde(default)]
+    pub arrivals: Vec<ArrivalSpec>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FleetSpec {
+    pub ship: String,
+    #[serde(default)]
+    pub name: Option<String>,
+    #[serde(default = "one")]
+    pub weight: f64,
+    #[serde(default)]
+    pub speed_kn: Option<f64>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ArrivalSpec {
+    pub at: String,
+    #[serde(default)]
+    pub per_hour: Option<f64>,
+    #[serde(default)]
+    pub times_s: Option<Vec<f64>>,
+    pub to: Vec<DestinationSpec>,
+    #[serde(default)]
+    pub fleet: Option<Vec<String>>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DestinationSpec {
+    pub node: String,
+    #[serde(default = "one")]
+    pub weight: f64,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+impl Scenario {
+    /// The traffic run of a traffic scenario, checked: every ship loads, every node exists,
+    /// every route is joined and deep enough for every ship that may sail it.
+    pub fn prepare_traffic(&self) -> Result<Traffic, Error> {
+        let f = &self.file;
+        let src = self.source.as_str();
+        let spec = f.traffic.as_ref().expect("a traffic scenario");
+        let c = Checker { source: src };
+        let fairway = self.load_fairway()?.ok_or_else(|| {
+            InputError::new(
+                src,
+                "water.fairway",
+                "a traffic scenario needs a fairway",
+                "give [water] fairway = \"FILE\" (a fairway TOML or GeoJSON, relative to the scenario)",
+            )
+        })?;
+        let duration = f.scenario.duration_s.ok_or_else(|| {
+            InputError::new(
+                src,
+                "scenario.duration_s",
+                "a traffic scenario needs a duration",
+                "give duration_s, s (3600.0 for an hour)",
+            )
+        })?;
+        c.positive("scenario.duration_s", duration)?;
+        let h = &spec.helm;
+        for (k, v) in [
+            ("lookahead_l", h.lookahead_l),
+            ("acceptance_l", h.acceptance_l),
+            ("turn_radius_l", h.turn_radius_l),
+            ("kp", h.kp),
+            ("kd_s", h.kd_s),
+            ("speed_ti_s", h.speed_ti_s),
+            ("slow_down_l", h.slow_down_l),
+            ("follow_gap_l", h.follow_gap_l),
+            ("follow_time_s", h.follow_time_s),
+        ] {
+            c.positive(&format!("traffic.helm.{k}"), v)?;
+        }
+        if spec.fleet.is_empty() {
+            return Err(InputError::new(
+                src,
+                "traffic.fleet",
+                "the traffic has no fleet",
+                "add [[traffic.fleet]] tables, each with a ship",
+            )
+            .into());
+        }
+        let mut fleet = Vec::with_capacity(spec.fleet.len());
+        for (i, e) in spec.fleet.iter().enumerate() {
+            let k = |s: &str| format!("traffic.fleet[{i}].{s}");
+            let ship = self.load_ship(&e.ship, &k("ship"))?;
+            c.positive(&k("weight"), e.weight)?;
+            if let Some(v) = e.speed_kn {
+                c.positive(&k("speed_kn"), v)?;
+            }
+            let name = e.name.clone().unwrap_or_else(|| ship.name.clone());
+            super::check_name(src, &k("name"), &name)?;
+            if fleet.iter().any(|o: &FleetEntry| o.name == name) {
+                return Err(InputError::new(
+                    src,
+                    k("name"),
+                    format!("'{name}' names an earlier fleet entry too"),
+                    "give each fleet entry its own name",
+                )
+                .into());
+            }
+            fleet.push(FleetEntry {
+                name,
+                service_speed_m_s: e.speed_kn.map_or(ship.design_speed, kn_to_ms),
+                ship,
+            });
+        }
+        if spec.arrivals.is_empty() {
+            return Err(InputError::new(
+                src,
+                "traffic.arrivals",
+                "the traffic has no arrivals",
+                "add [[traffic.arrivals]] tables, each with at, per_hour or times_s, and to",
+            )
+            .into());
+        }
+        let fw = &fairway.fairway;
+        let node = |id: &str, field: String| {
+            fw.node(id).ok_or_else(|| {
+                InputError::new(
+                    src,
+                    field,
+                    format!("'{id}' is not a node of fairway '{}'", fw.name),
+                    format!(
+                        "use one of: {}",
+                        fw.nodes
+                            .iter()
+                            .map(|n| n.id.as_str())
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ),
+                )
+            })
+        };
+        let mut streams = Vec::new();
+        let mut fields = Vec::new();
+        for (i, a) in spec.arrivals.iter().enumerate() {
+            let k = |s: &str| format!("traffic.arrivals[{i}].{s}");
+            let at = node(&a.at, k("at"))?;
+            let process = match (a.per_hour, &a.times_s) {
+                (Some(r), None) => Process::Poisson {
+                    per_hour: c.positive(&k("per_hour"), r)?,
+                },
+                (None, Some(t)) => {
+                    for (j, &x) in t.iter().enumerate() {
+                        c.within(&k(&format!("times_s[{j}]")), x, 0.0, f64::MAX)?;
+                    }
+                    Process::Schedule { times_s: t.clone() }
+                }
+                _ => {
+                    return Err(InputError::new(
+                        src,
+                        k("per_hour"),
+                        "give one of per_hour (Poisson arrivals) and times_s (a schedule)",
+                        "per_hour = 6.0, or times_s = [0.0, 600.0]",
+                    )
+                    .into());
+                }
+            };
+            if a.to.is_empty() {
+                return Err(InputError::new(
+                    src,
+                    k("to"),
+                    "the arrivals have no destination",
+                    "give to = [{ node = \"...\" }]",
+                )
+                .into());
+            }
+            let mut destinations = Vec::new();
+            for (j, d) in a.to.iter().enumerate() {
+                let field = k(&format!("to[{j}]"));
+                let n = node(&d.node, format!("{field}.node"))?;
+                if n == at {
+                    return Err(InputError::new(
+                        src,
+                        format!("{field}.node"),
+                        format!("'{}' is where the arrivals enter", d.node),
+                        "give a destination other than the stream's own node",
+                    )
+                    .into());
+                }
+                c.positive(&format!("{field}.weight"), d.weight)?;
+                destinations.push((n, d.weight));
+            }
+            let members: Vec<(usize, f64)> = match &a.fleet {
+                None => (0..fleet.len())
+                    .map(|j| (j, spec.fleet[j].weight))
+                    .collect(),
+                Some(names) => {
+                    let mut m = Vec::new();
+                    for (j, name) in names.iter().enumerate() {
+                        let e = fleet.iter().position(|e| &e.name == name).ok_or_else(|| {
+                            InputError::new(
+                                src,
+                                k(&format!("fleet[{j}]")),
+                                format!("'{name}' is not a fleet entry"),
+                                format!(
+                                    "use one of: {}",
+                                    fleet
+                                        .iter()
+                                        .map(|e| e.name.as_str())
+                                        .collect::<Vec<_>>()
+                                        .join(", ")
+                                ),
+                            )
+                        })?;
+                        m.push((e, spec.fleet[e].weight));
+                    }
+                    m
+                }
+            };
+            // Every ship that may sail a route must float on every leg of it.
+            for &(to, _) in &destinations {
+                let r = route::shortest(fw, &fw.nodes[at].id, &fw.nodes[to].id, spec.route_by)
+                    .map_err(|e| {
+                        InputError::new(
+                            src,
+                            k("to"),
+                            e.problem,
+                            "give destinations that the fairway joins to the stream's node",
+                        )
+                    })?;
+                for &(m, _) in &members {
+                    let ship = &fleet[m].ship;
+                    if let Some(l) = r
+                        .legs
+                        .iter()
+                        .map(|l| &fw.legs[l.leg])
+                        .find(|l| l.depth_m <= ship.draught)
+                    {
+                        return Err(InputError::new(
+                            src,
+                            format!("traffic.fleet[{m}].ship"),
+                            format!(
+                                "{} draws {} m, not less than the {} m depth of leg '{}' on the route from {} to {}",
+                                ship.name, ship.draught, l.depth_m, l.id, fw.nodes[at].id, fw.nodes[to].id
+                            ),
+                            "choose ships that float in the fairway, or destinations they can reach",
+                        )
+                        .into());
+                    }
+                }
+            }
+            streams.push((
+                at,
+                Stream {
+                    process,
+                    fleet: members,
+                    destinations,
+                },
+            ));
+            fields.push(format!("traffic.arrivals[{i}]"));
+        }
+        let waterway = Waterway::Fairway(fairway.clone());
+        let world = World::new(
+            Vec::new(),
+            Vec::new(),
+            waterway,
+            f.models,
+            f.scenario.validity_policy,
+            f.scenario.dt_s,
+            f.scenario.integrator,
+        );
+        let setup = Setup {
+            fairway,
+            fleet,
+            streams,
+            helm: spec.helm,
+            options: ModelOptions {
+                validity: f.scenario.validity_policy,
+                shallow_factors: f.scenario.shallow_water_factors,
+                squat: f.models.squat,
+            },
+            route_cost: spec.route_by,
+            seed: spec.seed,
+            duration_s: duration,
+            source: src.to_string(),
+            stream_fields: fields,
+        };
+        Ok(Traffic::new(world, setup)?)
+    }
+}
