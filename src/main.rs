@@ -65,6 +65,9 @@ enum Command {
     Interaction(cmd::models::InteractionCmd),
     /// Validate a fairway file; list its legs and nodes, draw it, find a route.
     Fairway(cmd::fairway::FairwayArgs),
+    /// Measure the world's speed on this machine.
+    #[command(subcommand)]
+    Bench(cmd::bench::BenchCmd),
 }
 
 #[derive(clap::Args)]
@@ -160,6 +163,7 @@ fn run(cli: Cli) -> anyhow::Result<()> {
             cmd::models::varyani_cmd(a)
         }
         Command::Interaction(cmd::models::InteractionCmd::Bank(a)) => cmd::models::bank_cmd(a),
+        Command::Bench(b) => cmd::bench::bench_cmd(b),
     }
 }
 

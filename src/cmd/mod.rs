@@ -1,5 +1,6 @@
 //! The subcommands of the binary, each a thin layer over the library.
 
+pub mod bench;
 pub mod fairway;
 pub mod models;
 pub mod run;

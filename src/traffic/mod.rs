@@ -17,6 +17,7 @@
 //!   point, and leaves the world then. A stranded vessel stays where it is, an obstacle.
 
 pub mod arrivals;
+pub mod bench;
 
 use std::collections::{BTreeMap, VecDeque};
 use std::sync::Arc;

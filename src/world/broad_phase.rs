@@ -54,6 +54,14 @@ impl std::fmt::Debug for BroadPhase {
 }
 
 impl BroadPhase {
+    /// Heap memory held, bytes (the tree, its boxes and the pairs; the build workspace is
+    /// transient and not counted).
+    pub fn heap_bytes(&self) -> usize {
+        self.bvh.heap_memory_size()
+            + self.boxes.capacity() * std::mem::size_of::<Aabb>()
+            + self.pairs.capacity() * std::mem::size_of::<(usize, usize)>()
+    }
+
     /// Update with this step's boxes (one per vessel, in vessel order) and find the pairs.
     pub fn update(&mut self, boxes: impl Iterator<Item = Aabb>) {
         self.boxes.clear();

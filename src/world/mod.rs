@@ -237,6 +237,26 @@ impl World {
         self.events.retain_vessels(keep);
     }
 
+    /// The world's memory, bytes: its per-vessel arrays, each vessel's name, the broad phase
+    /// and the pair workspace. Ship models and the waterway are shared (`Arc`), counted once
+    /// elsewhere; the helmsmen's tracks likewise.
+    pub fn memory_bytes(&self) -> usize {
+        use std::mem::size_of;
+        let n = self.vessels.capacity();
+        n * size_of::<Vessel>()
+            + self
+                .vessels
+                .iter()
+                .map(|v| v.name.capacity())
+                .sum::<usize>()
+            + self.helms.capacity() * size_of::<Helm>()
+            + self.felt.capacity() * size_of::<Felt>()
+            + self.stranded.capacity()
+            + self.ids.capacity() * size_of::<usize>()
+            + self.broad.heap_bytes()
+            + self.pair_out.capacity() * size_of::<PairEffect>()
+    }
+
     /// The world index of the vessel with id `id`, if it is in the world.
     pub fn index_of(&self, id: usize) -> Option<usize> {
         self.ids.binary_search(&id).ok()

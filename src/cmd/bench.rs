@@ -1,0 +1,107 @@
+//! `narrows bench world`: the generated traffic world of `narrows::traffic::bench`, stepped
+//! with its stages timed, so that users can size their runs on their own machines.
+
+use std::time::Instant;
+
+use narrows::InputError;
+use narrows::traffic::bench;
+
+#[derive(clap::Subcommand)]
+pub enum BenchCmd {
+    /// Step a generated world of thesis ships in parallel two-way channels and report
+    /// vessel-steps per second, the time per stage and the memory per vessel.
+    World(WorldArgs),
+}
+
+#[derive(clap::Args)]
+pub struct WorldArgs {
+    /// Vessels in the world.
+    #[arg(long, default_value_t = 1000)]
+    vessels: usize,
+    /// Steps to time (after 20 warm-up steps), of 0.1 s each.
+    #[arg(long, default_value_t = 200)]
+    steps: u64,
+    /// Print the result as JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+pub fn bench_cmd(cmd: BenchCmd) -> anyhow::Result<()> {
+    let BenchCmd::World(a) = cmd;
+    if a.vessels == 0 || a.steps == 0 {
+        return Err(InputError::new(
+            if a.vessels == 0 {
+                "--vessels"
+            } else {
+                "--steps"
+            },
+            "N",
+            "nothing to step",
+            "give 1 or more",
+        )
+        .into());
+    }
+    let built = Instant::now();
+    let mut w = bench::world(a.vessels)?;
+    let build_s = built.elapsed().as_secs_f64();
+    for _ in 0..20 {
+        w.step()?;
+    }
+    w.profile = true;
+    w.stage_times = Default::default();
+    let t = Instant::now();
+    for _ in 0..a.steps {
+        w.step()?;
+    }
+    let wall = t.elapsed().as_secs_f64();
+    let vs = (a.vessels as u64 * a.steps) as f64;
+    let st = bench::stats(&w);
+    let per = |d: std::time::Duration| 1e9 * d.as_secs_f64() / vs;
+    let s = w.stage_times;
+    let stages = [
+        ("sense", per(s.sense)),
+        ("pairs", per(s.pairs)),
+        ("per_vessel", per(s.per_vessel)),
+        ("helm", per(s.helm)),
+        ("integrate", per(s.integrate)),
+        ("events", per(s.events)),
+    ];
+    let threads = rayon::current_num_threads();
+    if a.json {
+        let v = serde_json::json!({
+            "vessels": a.vessels,
+            "steps": a.steps,
+            "threads": threads,
+            "build_s": build_s,
+            "wall_s": wall,
+            "vessel_steps_per_s": vs / wall,
+            "ns_per_vessel_step": 1e9 * wall / vs,
+            "ms_per_step": 1e3 * wall / a.steps as f64,
+            "real_time_factor": a.steps as f64 * w.dt / wall,
+            "stages_ns_per_vessel_step": stages.iter().map(|(k, v)| (k.to_string(), serde_json::json!(v))).collect::<serde_json::Map<_, _>>(),
+            "stats": st,
+        });
+        println!("{}", serde_json::to_string_pretty(&v)?);
+        return Ok(());
+    }
+    println!(
+        "{} vessels, {} steps of {} s on {threads} threads (world built in {build_s:.2} s)",
+        a.vessels, a.steps, w.dt
+    );
+    println!(
+        "{:.0} vessel-steps/s: {:.0} ns per vessel-step, {:.2} ms per step, {:.0}x real time",
+        vs / wall,
+        1e9 * wall / vs,
+        1e3 * wall / a.steps as f64,
+        a.steps as f64 * w.dt / wall
+    );
+    println!("per stage, ns per vessel-step (stage wall time; profiling adds a little):");
+    for (k, v) in stages {
+        println!("  {k:<11} {v:>8.1}");
+    }
+    println!(
+        "{:.2} candidate pairs per vessel ({:.1} neighbours in range), {:.0} bytes of world per vessel",
+        st.pairs_per_vessel, st.neighbours_per_vessel, st.bytes_per_vessel
+    );
+    Ok(())
+}

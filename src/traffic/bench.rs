@@ -1,0 +1,178 @@
+//! A generated traffic world of any size, for sizing runs (`narrows bench world`, and the
+//! criterion scaling benchmark).
+//!
+//! The network is a field of parallel two-way channels, each [`CHANNEL_LENGTH_M`] long,
+//! [`CHANNEL_WIDTH_M`] wide at the bottom and [`CHANNEL_DEPTH_M`] deep (H/T = 1.38 for the
+//! thesis ship, so the shallow-water factors, squat and bank forces all act), set
+//! [`CHANNEL_SPACING_M`] apart so that the channels do not see each other. Thesis ships sail
+//! both lanes (a quarter width to starboard of the centreline) at 5 m/s with the route
+//! helmsman, one every [`SPACING_M`] along each lane, the two lanes staggered by half of that.
+//! Each ship then has on average about four others within the broad phase's range (the two
+//! next in its lane and two or three meeting in the other), the density of a busy port
+//! (issue 5: at most five); [`Stats`] counts them.
+
+use std::sync::Arc;
+
+use crate::error::InputError;
+use crate::fairway::{Bank, Fairway, Node, NodeKind, RawLeg, Traffic as LegTraffic};
+use crate::helm::los::Track;
+use crate::helm::route::{RouteFollower, RouteHelmSpec};
+use crate::helm::{Helm, neutral_rudder};
+use crate::interaction::Models;
+use crate::ship::{Integrator, ModelOptions, Vessel, Water, library};
+use crate::validity::ValidityPolicy;
+use crate::water::{FairwayWater, Waterway};
+use crate::world::World;
+
+pub const CHANNEL_LENGTH_M: f64 = 40_000.0;
+pub const CHANNEL_WIDTH_M: f64 = 400.0;
+pub const CHANNEL_DEPTH_M: f64 = 12.0;
+pub const CHANNEL_SPACING_M: f64 = 3_000.0;
+/// Distance between ships in a lane, m.
+pub const SPACING_M: f64 = 600.0;
+pub const SPEED_M_S: f64 = 5.0;
+/// Ships start this far from a channel's ends, m.
+const END_MARGIN_M: f64 = 1_000.0;
+
+/// Ships per lane of one channel.
+fn per_lane() -> usize {
+    ((CHANNEL_LENGTH_M - 2.0 * END_MARGIN_M) / SPACING_M) as usize
+}
+
+/// The field of channels that holds `vessels` ships.
+pub fn network(vessels: usize) -> Result<Fairway, InputError> {
+    let channels = vessels.div_ceil(2 * per_lane()).max(1);
+    let mut nodes = Vec::new();
+    let mut legs = Vec::new();
+    for c in 0..channels {
+        let east = c as f64 * CHANNEL_SPACING_M;
+        for (end, north) in [("s", 0.0), ("n", CHANNEL_LENGTH_M)] {
+            nodes.push(Node {
+                id: format!("c{c}-{end}"),
+                kind: NodeKind::Entrance,
+                position: [north, east],
+            });
+        }
+        legs.push(RawLeg {
+            id: format!("c{c}"),
+            from: format!("c{c}-s"),
+            to: format!("c{c}-n"),
+            points: Vec::new(),
+            bottom_width_m: CHANNEL_WIDTH_M,
+            depth_m: CHANNEL_DEPTH_M,
+            left: Bank::Sloped { slope: 3.0 },
+            right: Bank::Sloped { slope: 3.0 },
+            speed_limit_kn: None,
+            traffic: LegTraffic::TwoWay,
+        });
+    }
+    Fairway::build(
+        "generated".into(),
+        format!("{channels} parallel two-way channels"),
+        None,
+        nodes,
+        legs,
+        "generated network",
+        &|node, i| format!("{}[{i}]", if node { "node" } else { "leg" }),
+    )
+}
+
+/// A world of `vessels` thesis ships on [`network`], all sailing.
+pub fn world(vessels: usize) -> Result<World, InputError> {
+    let fairway = Arc::new(FairwayWater::new(network(vessels)?));
+    let waterway = Waterway::Fairway(fairway);
+    let ship = library::load("thesis")?;
+    // One template vessel in the channels' water: its revolutions and neutral rudder hold
+    // for every ship (all sail the same water at the same speed).
+    let mut template = Vessel::new(
+        "template",
+        ship.clone(),
+        CHANNEL_DEPTH_M,
+        ModelOptions::default(),
+    );
+    let local = waterway.sense(END_MARGIN_M, 0.25 * CHANNEL_WIDTH_M, 0.0);
+    template.set_water(Water {
+        depth: local.depth_m,
+        section: local.section,
+        other_ships_area_m2: 0.0,
+    });
+    template.set_reference_speed(SPEED_M_S);
+    template.state[3] = SPEED_M_S;
+    let n = template.self_propulsion_rps(SPEED_M_S).ok_or_else(|| {
+        InputError::new(
+            "generated network",
+            "speed",
+            "the thesis ship cannot hold 5 m/s",
+            "",
+        )
+    })?;
+    template.rps = n;
+    template.rps_order = n;
+    let neutral = neutral_rudder(&template)
+        .map_err(|e| InputError::new("generated network", "rudder", e, ""))?;
+    template.rudder = neutral;
+    template.rudder_order = neutral;
+    let spec = RouteHelmSpec::default();
+    let lane = 0.25 * CHANNEL_WIDTH_M;
+    let mut vs = Vec::with_capacity(vessels);
+    let mut helms = Vec::with_capacity(vessels);
+    let per_lane = per_lane();
+    for k in 0..vessels {
+        let (channel, rest) = (k / (2 * per_lane), k % (2 * per_lane));
+        let (north_bound, slot) = (rest % 2 == 0, rest / 2);
+        let east = channel as f64 * CHANNEL_SPACING_M;
+        let along = END_MARGIN_M + slot as f64 * SPACING_M;
+        let (p, end, psi) = if north_bound {
+            ([along, east + lane], [CHANNEL_LENGTH_M, east + lane], 0.0)
+        } else {
+            let north = CHANNEL_LENGTH_M - along - 0.5 * SPACING_M;
+            (
+                [north, east - lane],
+                [0.0, east - lane],
+                std::f64::consts::PI,
+            )
+        };
+        let mut v = template.clone();
+        v.name = format!("v{k}");
+        v.state = [p[0], p[1], psi, SPEED_M_S, 0.0, 0.0];
+        let track = Arc::new(Track {
+            points: vec![p, end],
+            speed_limit_m_s: vec![f64::INFINITY],
+        });
+        helms.push(Helm::Route(RouteFollower::new(
+            track, &spec, &v, SPEED_M_S, neutral,
+        )));
+        vs.push(v);
+    }
+    Ok(World::new(
+        vs,
+        helms,
+        waterway,
+        Models::default(),
+        ValidityPolicy::default(),
+        0.1,
+        Integrator::Rk4,
+    ))
+}
+
+/// What a world holds, per vessel.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+pub struct Stats {
+    /// Candidate pairs from the broad phase, per vessel (each pair counted once).
+    pub pairs_per_vessel: f64,
+    /// Vessels within the broad phase's range of a vessel, on average (2 x pairs).
+    pub neighbours_per_vessel: f64,
+    /// The world's memory, bytes per vessel (vessels, helmsmen, what they felt, the broad
+    /// phase's boxes and pairs, the pair workspace).
+    pub bytes_per_vessel: f64,
+}
+
+pub fn stats(w: &World) -> Stats {
+    let n = w.vessels.len().max(1) as f64;
+    let pairs = w.broad.pairs.len() as f64;
+    Stats {
+        pairs_per_vessel: pairs / n,
+        neighbours_per_vessel: 2.0 * pairs / n,
+        bytes_per_vessel: w.memory_bytes() as f64 / n,
+    }
+}
