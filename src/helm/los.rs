@@ -88,10 +88,18 @@ impl Los {
             let end = track.points[segment + 1];
             let mut radius = self.acceptance_m;
             if segment < last {
-                let after = track.points[segment + 2];
+                // The direction on from the waypoint, to the first point at least R beyond it
+                // (a short join between two legs' lane lines is not a turn of its own).
+                let after = track.points[segment + 2..]
+                    .iter()
+                    .find(|q| crate::fairway::dist(**q, end) >= self.acceptance_m)
+                    .unwrap_or(&track.points[last + 1]);
                 let next = (after[1] - end[1]).atan2(after[0] - end[0]);
                 let turn = wrap_pi(next - alpha).abs();
-                radius = radius.max(self.turn_radius_m * (0.5 * turn).tan());
+                // Capped at 2 R_turn (a turn of about 127 deg): sharper turns are not sailed
+                // on one circle.
+                let wheel_over = self.turn_radius_m * (0.5 * turn).tan().min(2.0);
+                radius = radius.max(wheel_over);
             }
             let reached = crate::fairway::dist(p, end) <= radius || s >= len;
             if reached && segment < last {
