@@ -1,0 +1,273 @@
+//! Traffic scenarios: arrivals entering and leaving, determinism over threads, route
+//! following, bad input, and the world's insert path against a vessel scenario.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+
+use narrows::error::Error;
+use narrows::scenario::Scenario;
+use narrows::scenario::traffic_run::{events_csv, transits_csv};
+use narrows::world::World;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fairways")
+}
+
+fn harbour(text: &str) -> Result<Scenario, Error> {
+    Ok(Scenario::parse(text, "test.toml", &root().join("harbour"))?)
+}
+
+fn hour_text() -> String {
+    std::fs::read_to_string(root().join("harbour/hour.toml")).unwrap()
+}
+
+/// The first `seconds` of the harbour hour.
+fn shortened(seconds: f64) -> String {
+    hour_text().replace("duration_s = 3600.0", &format!("duration_s = {seconds:.1}"))
+}
+
+#[test]
+fn same_traffic_on_one_and_two_threads_and_for_the_same_seed() {
+    let s = harbour(&shortened(900.0)).unwrap();
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| s.run_traffic().unwrap())
+    };
+    let (a, b) = (run(1), run(2));
+    assert!(a.traffic.transits.iter().any(|t| t.entered_s.is_some()));
+    assert_eq!(a.tracks_csv, b.tracks_csv);
+    assert_eq!(transits_csv(&a.traffic), transits_csv(&b.traffic));
+    assert_eq!(events_csv(&a.traffic), events_csv(&b.traffic));
+    // Another seed, other traffic.
+    let other = harbour(&shortened(900.0).replace("seed = 2026", "seed = 7")).unwrap();
+    let c = other.run_traffic().unwrap();
+    assert_ne!(transits_csv(&a.traffic), transits_csv(&c.traffic));
+}
+
+#[test]
+fn vessels_enter_with_stable_ids_and_leave_at_their_destination() {
+    // One ship from the sea to the anchorage (2.5 + 6 km at 10 and 8 kn: about half an hour),
+    // alone in the harbour: it follows its lane there without touching a bank and leaves.
+    let text = r#"
+[scenario]
+name = "one"
+dt_s = 0.2
+duration_s = 1780.0
+[water]
+fairway = "fairway.geojson"
+[traffic]
+route_by = "time"
+[[traffic.fleet]]
+ship = "thesis"
+speed_kn = 10.0
+[[traffic.arrivals]]
+at = "sea"
+times_s = [0.0, 60.0]
+to = [{ node = "anchorage" }]
+"#;
+    let run = harbour(text).unwrap().run_traffic().unwrap();
+    let t = &run.traffic;
+    // The second waits until the first is 4 L clear of the entry (0.48 km at 5 m/s: ~100 s).
+    let wait = t.transits[1].entered_s.unwrap() - t.transits[1].due_s;
+    assert!(wait > 30.0 && wait < 200.0, "{wait}");
+    assert_eq!(
+        t.transits.iter().map(|r| r.id).collect::<Vec<_>>(),
+        [Some(0), Some(1)]
+    );
+    let first = &t.transits[0];
+    assert_eq!(first.status(), "arrived", "{first:?}");
+    let transit = first.arrived_s.unwrap() - first.entered_s.unwrap();
+    // Lower bound: the route at the speed limits (12 kn capped to 10 kn, then 8 kn).
+    assert!(transit > 6000.0 / 5.14 + 2500.0 / 4.12 - 120.0, "{transit}");
+    assert!(
+        t.world
+            .events
+            .events
+            .iter()
+            .all(|e| e.kind != narrows::world::EventKind::BankContact)
+    );
+    // The one that arrived has left the world; the other is still in it under its id.
+    assert!(t.world.index_of(0).is_none());
+    assert_eq!(t.world.ids, vec![1]);
+}
+
+fn input_error(text: &str) -> narrows::InputError {
+    let e = match harbour(text) {
+        Err(e) => e,
+        Ok(s) => s.prepare_traffic().map(|_| ()).unwrap_err(),
+    };
+    match e {
+        Error::Input(i) => i,
+        other => panic!("not an input error: {other}"),
+    }
+}
+
+#[test]
+fn bad_traffic_input_names_the_field() {
+    let hour = hour_text();
+    let cases = [
+        (
+            hour.replace(
+                "ship = \"thesis\"\nname = \"thesis\"",
+                "ship = \"nosuch\"\nname = \"thesis\"",
+            ),
+            "traffic.fleet[0].ship",
+        ),
+        (
+            hour.replace("at = \"sea\"", "at = \"atlantis\""),
+            "traffic.arrivals[0].at",
+        ),
+        (hour.replace("dt_s = 0.2", "dt_s = 0.0"), "scenario.dt_s"),
+        (hour.replace("dt_s = 0.2", "dt_s = -0.1"), "scenario.dt_s"),
+        (
+            hour.replace("per_hour = 8.0", "per_hour = -1.0"),
+            "traffic.arrivals[0].per_hour",
+        ),
+        (
+            hour.replace("per_hour = 8.0", "per_hour = 8.0\ntimes_s = [1.0]"),
+            "traffic.arrivals[0].per_hour",
+        ),
+        (
+            hour.replace("{ node = \"berth-1\" }", "{ node = \"berth-9\" }"),
+            "traffic.arrivals[0].to[0].node",
+        ),
+        (
+            hour.replace("fleet = [\"thesis\"]", "fleet = [\"tanker\"]"),
+            "traffic.arrivals[1].fleet[0]",
+        ),
+        (
+            hour.replace("seed = 2026", "seed = 2026\nspeed = 3"),
+            "speed",
+        ),
+        (
+            hour.replace("duration_s = 3600.0", "duration_s = nan"),
+            "scenario.duration_s",
+        ),
+        // The KVLCC2 draws 20.8 m: it floats on no leg of the harbour.
+        (
+            hour.replace(
+                "ship = \"thesis\"\nname = \"thesis-fast\"",
+                "ship = \"kvlcc2\"\nname = \"thesis-fast\"",
+            ),
+            "traffic.fleet[1].ship",
+        ),
+    ];
+    for (text, field) in cases {
+        let e = input_error(&text);
+        assert!(e.field.contains(field), "{field}: {e}");
+        assert!(!e.fix.is_empty(), "{field}");
+    }
+}
+
+#[test]
+fn the_cli_runs_traffic_and_refuses_bad_input_with_exit_2() {
+    let dir = std::env::temp_dir().join(format!("narrows-traffic-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scenario = dir.join("short.toml");
+    std::fs::write(
+        &scenario,
+        shortened(300.0).replace(
+            "fairway = \"fairway.geojson\"",
+            &format!("fairway = {:?}", root().join("harbour/fairway.geojson")),
+        ),
+    )
+    .unwrap();
+    let out = dir.join("out");
+    let o = common::narrows(
+        &[
+            "run",
+            scenario.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        Path::new("."),
+    );
+    assert!(o.status.success(), "{}", common::stderr(&o));
+    let text = common::stdout(&o);
+    assert!(
+        text.contains("real time") && text.contains("vessel-steps/s"),
+        "{text}"
+    );
+    for f in ["tracks.csv", "transits.csv", "events.csv", "summary.json"] {
+        assert!(out.join(f).exists(), "{f}");
+    }
+    let bad = dir.join("bad.toml");
+    std::fs::write(
+        &bad,
+        std::fs::read_to_string(&scenario)
+            .unwrap()
+            .replace("at = \"sea\"", "at = \"atlantis\""),
+    )
+    .unwrap();
+    let out2 = dir.join("out2");
+    let o = common::narrows(
+        &[
+            "run",
+            bad.to_str().unwrap(),
+            "--out",
+            out2.to_str().unwrap(),
+        ],
+        Path::new("."),
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(common::stderr(&o).contains("traffic.arrivals[0].at"));
+    assert!(!out2.exists(), "nothing written");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn the_encounter_entered_one_by_one_feels_what_the_scenario_feels() {
+    // The thesis encounter as its vessel scenario builds it, and the same two vessels entered
+    // into an empty world (the traffic's path): the same forces on both, step by step.
+    let p = root().join("thesis-channel/encounter.toml");
+    let mut a = Scenario::load(&p)
+        .unwrap()
+        .prepare_vessels()
+        .unwrap()
+        .remove(0)
+        .world;
+    let mut b = World::new(
+        Vec::new(),
+        Vec::new(),
+        a.waterway.clone(),
+        a.models,
+        a.policy,
+        a.dt,
+        a.integrator,
+    );
+    for (v, h) in a.vessels.iter().zip(&a.helms) {
+        b.insert(v.clone(), h.clone());
+    }
+    let mut peak = 0.0f64;
+    for _ in 0..3000 {
+        a.step().unwrap();
+        b.step().unwrap();
+        for (x, y) in a.felt.iter().zip(&b.felt) {
+            assert_eq!(x.ships, y.ships);
+            assert_eq!(x.bank, y.bank);
+            peak = peak.max(x.ships[0].abs());
+        }
+    }
+    // The ships did meet: the sway force was felt.
+    assert!(peak > 1e4, "{peak}");
+    assert_eq!(a.ids, b.ids);
+}
+
+#[test]
+fn the_generated_benchmark_world_has_a_busy_ports_density() {
+    let mut w = narrows::traffic::bench::world(2000).unwrap();
+    for _ in 0..10 {
+        w.step().unwrap();
+    }
+    let s = narrows::traffic::bench::stats(&w);
+    // Issue 5: on average at most five neighbours within interaction range.
+    assert!(
+        s.neighbours_per_vessel > 2.0 && s.neighbours_per_vessel <= 5.0,
+        "{s:?}"
+    );
+    assert!(w.events.events.is_empty(), "{:?}", w.events.events);
+}
