@@ -38,6 +38,26 @@ pub fn run_scenario(
     }
 }
 
+/// Write `DIR/summary.json`; with `json`, print it too and return None, else print the
+/// scenario's heading and return the summary's path.
+fn write_summary(
+    scenario: &Scenario,
+    dir: &Path,
+    all: &serde_json::Value,
+    json: bool,
+) -> anyhow::Result<Option<PathBuf>> {
+    let summary_path = dir.join("summary.json");
+    let text = serde_json::to_string_pretty(all)?;
+    write_atomic(&summary_path, text.as_bytes())?;
+    if json {
+        println!("{text}");
+        return Ok(None);
+    }
+    let s = &scenario.file.scenario;
+    println!("scenario {}: {}\n", s.name, s.description);
+    Ok(Some(summary_path))
+}
+
 fn draw_all(figs: &[Figure], dir: &Path) -> anyhow::Result<Vec<String>> {
     let fig_dir = dir.join("figures");
     let mut paths = Vec::new();
@@ -73,16 +93,9 @@ fn vessels(scenario: &Scenario, dir: &Path, json: bool, figures: bool) -> anyhow
         "csv": csvs,
         "figures": figs,
     });
-    let summary_path = dir.join("summary.json");
-    write_atomic(
-        &summary_path,
-        serde_json::to_string_pretty(&all)?.as_bytes(),
-    )?;
-    if json {
-        println!("{}", serde_json::to_string_pretty(&all)?);
+    let Some(summary_path) = write_summary(scenario, dir, &all, json)? else {
         return Ok(());
-    }
-    println!("scenario {name}: {}\n", scenario.file.scenario.description);
+    };
     for run in &runs {
         print!("{}", summary_text(run));
     }
@@ -116,16 +129,9 @@ fn traffic(scenario: &Scenario, dir: &Path, json: bool) -> anyhow::Result<()> {
         "traffic": traffic_run::summary(&run),
         "csv": paths,
     });
-    let summary_path = dir.join("summary.json");
-    write_atomic(
-        &summary_path,
-        serde_json::to_string_pretty(&all)?.as_bytes(),
-    )?;
-    if json {
-        println!("{}", serde_json::to_string_pretty(&all)?);
+    let Some(summary_path) = write_summary(scenario, dir, &all, json)? else {
         return Ok(());
-    }
-    println!("scenario {name}: {}\n", scenario.file.scenario.description);
+    };
     print!("{}", traffic_run::summary_text(&run));
     println!("\ntables: {}", paths.join(", "));
     println!("summary: {}", summary_path.display());

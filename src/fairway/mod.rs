@@ -382,6 +382,25 @@ impl Fairway {
         })
     }
 
+    /// The index of node `id`, or an error against `field` of `source` listing the nodes.
+    pub fn node_or_error(&self, id: &str, source: &str, field: &str) -> Result<usize, InputError> {
+        self.node(id).ok_or_else(|| {
+            InputError::new(
+                source,
+                field,
+                format!("'{id}' is not a node of fairway '{}'", self.name),
+                format!(
+                    "use one of: {}",
+                    self.nodes
+                        .iter()
+                        .map(|n| n.id.as_str())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ),
+            )
+        })
+    }
+
     pub fn node(&self, id: &str) -> Option<usize> {
         self.nodes.iter().position(|n| n.id == id)
     }

@@ -60,24 +60,10 @@ pub fn lane_offset_m(f: &Fairway, leg: usize) -> f64 {
 
 /// The shortest route from node `from` to node `to`; an error names both when there is none.
 pub fn shortest(f: &Fairway, from: &str, to: &str, cost: Cost) -> Result<Route, InputError> {
-    let node = |id: &str, field: &str| {
-        f.node(id).ok_or_else(|| {
-            InputError::new(
-                &f.source,
-                field,
-                format!("'{id}' is not a node of fairway '{}'", f.name),
-                format!(
-                    "use one of: {}",
-                    f.nodes
-                        .iter()
-                        .map(|n| n.id.as_str())
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                ),
-            )
-        })
-    };
-    let (a, b) = (node(from, "route.from")?, node(to, "route.to")?);
+    let (a, b) = (
+        f.node_or_error(from, &f.source, "route.from")?,
+        f.node_or_error(to, &f.source, "route.to")?,
+    );
     let mut g = DiGraph::<usize, (usize, bool, f64)>::new();
     let ix: Vec<NodeIndex> = (0..f.nodes.len()).map(|i| g.add_node(i)).collect();
     for (i, l) in f.legs.iter().enumerate() {

@@ -183,23 +183,7 @@ impl Scenario {
             .into());
         }
         let fw = &fairway.fairway;
-        let node = |id: &str, field: String| {
-            fw.node(id).ok_or_else(|| {
-                InputError::new(
-                    src,
-                    field,
-                    format!("'{id}' is not a node of fairway '{}'", fw.name),
-                    format!(
-                        "use one of: {}",
-                        fw.nodes
-                            .iter()
-                            .map(|n| n.id.as_str())
-                            .collect::<Vec<_>>()
-                            .join(", ")
-                    ),
-                )
-            })
-        };
+        let node = |id: &str, field: String| fw.node_or_error(id, src, &field);
         let mut streams = Vec::new();
         let mut fields = Vec::new();
         for (i, a) in spec.arrivals.iter().enumerate() {
