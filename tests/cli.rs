@@ -219,23 +219,29 @@ fn every_manoeuvre_runs_and_writes_a_track() {
     assert_eq!(v["imo"][0]["criterion"], "20/20 first overshoot");
 }
 
-/// The default run: thesis Fig 4.3, deep and H/T = 1.2, tracks to CSV and a summary.
+/// The default run: an hour of harbour traffic, from any directory (its fairway is bundled),
+/// with its tables and summary.
 #[test]
-fn default_run_writes_tracks_and_summary() {
+fn default_run_is_an_hour_of_harbour_traffic() {
     let dir = tempfile::tempdir().unwrap();
     let o = narrows(&["run"], dir.path());
     assert!(o.status.success(), "{}", stderr(&o));
     let out = stdout(&o);
     assert!(
-        out.contains("tactical diameter relative to 'deep'"),
+        out.contains("scenario harbour-hour") && out.contains("x real time"),
         "{out}"
     );
-    for f in ["deep.csv", "shallow-h-over-t-1.2.csv"] {
-        assert!(
-            dir.path().join("out/thesis-fig-4-3").join(f).exists(),
-            "{f}"
-        );
+    for f in ["tracks.csv", "transits.csv", "events.csv", "summary.json"] {
+        assert!(dir.path().join("out/harbour-hour").join(f).exists(), "{f}");
     }
+    let v: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(dir.path().join("out/harbour-hour/summary.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(
+        v["traffic"]["simulated_s"].as_f64().unwrap().round(),
+        3600.0
+    );
 }
 
 #[test]
@@ -305,7 +311,10 @@ fn runs_are_deterministic() {
             dir.path(),
         );
         assert!(o.status.success(), "{}", stderr(&o));
-        let csv = std::fs::read(out.join("shallow-h-over-t-1.2.csv")).unwrap();
+        let csv: Vec<Vec<u8>> = ["tracks.csv", "transits.csv", "events.csv"]
+            .iter()
+            .map(|f| std::fs::read(out.join(f)).unwrap())
+            .collect();
         let json = String::from_utf8(o.stdout)
             .unwrap()
             .replace(&format!("run{k}"), "runK");

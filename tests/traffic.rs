@@ -271,3 +271,29 @@ fn the_generated_benchmark_world_has_a_busy_ports_density() {
     );
     assert!(w.events.events.is_empty(), "{:?}", w.events.events);
 }
+
+#[test]
+fn the_bundled_harbour_hour_brings_every_vessel_in_that_has_the_time() {
+    // Every vessel with the time to arrive (its entry plus 1.2 times its ideal transit, the
+    // route at its service speed within the limits, inside the hour) arrives; nothing touches
+    // a bank, the bottom or another hull. Near misses (Fujii's domain) are allowed: the
+    // helmsmen do not yet avoid each other.
+    let run = Scenario::default_bundled().run_traffic().unwrap();
+    let t = &run.traffic;
+    let mut due = 0;
+    for r in &t.transits {
+        let entered = r.entered_s.expect("every arrival enters within the hour");
+        if entered + 1.2 * r.ideal_s <= t.setup.duration_s {
+            due += 1;
+            assert_eq!(r.status(), "arrived", "{r:?}");
+            let transit = r.arrived_s.unwrap() - entered;
+            assert!(transit < 1.2 * r.ideal_s, "{r:?}");
+        }
+        assert!(!r.stranded, "{r:?}");
+        assert!(r.min_ukc_m > 0.0, "{r:?}");
+    }
+    assert!(due >= 4, "{due}");
+    for e in &t.world.events.events {
+        assert_eq!(e.kind, narrows::world::EventKind::NearMiss, "{e:?}");
+    }
+}

@@ -25,7 +25,12 @@ pub fn run_scenario(
         eprintln!("warning: {w}");
     }
     if scenario.file.traffic.is_some() {
-        traffic(&scenario, &dir, json)
+        traffic(
+            &scenario,
+            &dir,
+            json,
+            figures && scenario.file.output.figures,
+        )
     } else if scenario.file.vessels.is_empty() {
         manoeuvres(&scenario, &dir, json, figures)
     } else {
@@ -107,7 +112,7 @@ fn vessels(scenario: &Scenario, dir: &Path, json: bool, figures: bool) -> anyhow
     Ok(())
 }
 
-fn traffic(scenario: &Scenario, dir: &Path, json: bool) -> anyhow::Result<()> {
+fn traffic(scenario: &Scenario, dir: &Path, json: bool, figures: bool) -> anyhow::Result<()> {
     let name = &scenario.file.scenario.name;
     let run = scenario.run_traffic()?;
     let t = &run.traffic;
@@ -122,18 +127,29 @@ fn traffic(scenario: &Scenario, dir: &Path, json: bool) -> anyhow::Result<()> {
         write_atomic(&p, text.as_bytes())?;
         paths.push(p.display().to_string());
     }
+    let figs = match (&t.world.waterway, figures) {
+        (narrows::water::Waterway::Fairway(fw), true) => {
+            let tracks: Vec<_> = run.paths.values().cloned().collect();
+            draw_all(&[plots::traffic_figure(name, &fw.geometry, &tracks)], dir)?
+        }
+        _ => Vec::new(),
+    };
     let all = serde_json::json!({
         "scenario": name,
         "description": scenario.file.scenario.description,
         "warnings": scenario.warnings(),
         "traffic": traffic_run::summary(&run),
         "csv": paths,
+        "figures": figs,
     });
     let Some(summary_path) = write_summary(scenario, dir, &all, json)? else {
         return Ok(());
     };
     print!("{}", traffic_run::summary_text(&run));
     println!("\ntables: {}", paths.join(", "));
+    if !figs.is_empty() {
+        println!("figures: {}", dir.join("figures").display());
+    }
     println!("summary: {}", summary_path.display());
     Ok(())
 }

@@ -427,9 +427,16 @@ impl Fairway {
                 "give the path of a fairway .toml or .geojson file",
             )
         })?;
-        match path.extension().and_then(|e| e.to_str()) {
-            Some("geojson") | Some("json") => geojson_file::parse(&text, &source),
-            _ => toml_file::parse(&text, &source),
+        Self::parse(&text, &source)
+    }
+
+    /// Parse a fairway file's text; `source` names it, and its extension picks the format
+    /// (`.geojson` or `.json`: GeoJSON; otherwise TOML).
+    pub fn parse(text: &str, source: &str) -> Result<Fairway, InputError> {
+        if source.ends_with(".geojson") || source.ends_with(".json") {
+            geojson_file::parse(text, source)
+        } else {
+            toml_file::parse(text, source)
         }
     }
 }

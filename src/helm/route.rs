@@ -19,7 +19,7 @@ use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 
 use super::los::{Los, Track};
-use super::pd::{self, HeadingKeeper};
+use super::pd::HeadingKeeper;
 use super::speed::{self, SpeedPi};
 use crate::ship::Vessel;
 use crate::world::Ahead;
@@ -38,10 +38,10 @@ pub struct RouteHelmSpec {
     #[serde(default = "three")]
     pub turn_radius_l: f64,
     /// Heading keeper's proportional gain, rad/rad.
-    #[serde(default = "pd::default_kp")]
+    #[serde(default = "default_kp")]
     pub kp: f64,
     /// Heading keeper's derivative gain, s.
-    #[serde(default = "pd::default_kd_s")]
+    #[serde(default = "default_kd_s")]
     pub kd_s: f64,
     /// Speed controller's integral time, s.
     #[serde(default = "default_ti")]
@@ -67,6 +67,17 @@ fn two() -> f64 {
 fn three() -> f64 {
     3.0
 }
+/// Route helmsman's heading gains: Kp = 2 and Kd = 60 s, stiffer than the thesis's heading
+/// keeper ([`pd`]: 1 and 20 s, for 2 m/s on a straight course). A choice: with the thesis ship
+/// at 4-12 kn, 1 and 20 s swing +-15 m about the lane with a period of minutes, enough to
+/// touch the quay of a 90 m berth; 2 and 40-80 s bring it into every berth of the bundled
+/// harbour.
+fn default_kp() -> f64 {
+    2.0
+}
+fn default_kd_s() -> f64 {
+    60.0
+}
 fn default_ti() -> f64 {
     speed::DEFAULT_TI_S
 }
@@ -80,8 +91,8 @@ impl Default for RouteHelmSpec {
             lookahead_l: two(),
             acceptance_l: two(),
             turn_radius_l: three(),
-            kp: pd::default_kp(),
-            kd_s: pd::default_kd_s(),
+            kp: default_kp(),
+            kd_s: default_kd_s(),
             speed_ti_s: default_ti(),
             slow_down_l: default_slow_down(),
             follow_gap_l: two(),

@@ -52,10 +52,14 @@ use crate::units::kn_to_ms;
 use crate::validity::ValidityPolicy;
 pub use vessels::{ChannelSpec, OutputSpec, VariantSpec, VesselSpec, WaterSpec};
 
-/// The bundled default scenario: thesis Fig 4.3, the 20 deg turning circle of the thesis ship
-/// in deep water and at H/T = 1.2.
-pub const DEFAULT_NAME: &str = "fairways/thesis-channel/turning.toml";
-pub const DEFAULT_TEXT: &str = include_str!("../../fairways/thesis-channel/turning.toml");
+/// The bundled default scenario: an hour of traffic in the bundled harbour. Its fairway is
+/// bundled too, so that it runs from any directory.
+pub const DEFAULT_NAME: &str = "fairways/harbour/hour.toml";
+pub const DEFAULT_TEXT: &str = include_str!("../../fairways/harbour/hour.toml");
+const DEFAULT_FAIRWAY: (&str, &str) = (
+    "fairways/harbour/fairway.geojson",
+    include_str!("../../fairways/harbour/fairway.geojson"),
+);
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -146,6 +150,9 @@ pub struct Scenario {
     pub file: ScenarioFile,
     pub source: String,
     pub base_dir: PathBuf,
+    /// A bundled fairway (its source name and text) that `[water] fairway` names, instead of
+    /// a file (the default scenario's).
+    pub bundled_fairway: Option<(&'static str, &'static str)>,
 }
 
 impl Scenario {
@@ -230,6 +237,7 @@ impl Scenario {
             file,
             source: source.to_string(),
             base_dir: base_dir.to_path_buf(),
+            bundled_fairway: None,
         };
         if !scenario.file.vessels.is_empty() {
             scenario.check_vessels()?;
@@ -266,6 +274,11 @@ impl Scenario {
         let Some(path) = &self.file.water.fairway else {
             return Ok(None);
         };
+        if let Some((source, text)) = self.bundled_fairway {
+            return Ok(Some(Arc::new(FairwayWater::new(Fairway::parse(
+                text, source,
+            )?))));
+        }
         let fw = Fairway::load(&self.base_dir.join(path)).map_err(|e| {
             if e.field.is_empty() && e.problem.starts_with("cannot be read") {
                 InputError::new(
@@ -283,8 +296,10 @@ impl Scenario {
 
     /// The bundled default scenario.
     pub fn default_bundled() -> Self {
-        Self::parse(DEFAULT_TEXT, DEFAULT_NAME, Path::new("."))
-            .expect("the bundled default scenario is valid")
+        let mut s = Self::parse(DEFAULT_TEXT, DEFAULT_NAME, Path::new("fairways/harbour"))
+            .expect("the bundled default scenario is valid");
+        s.bundled_fairway = Some(DEFAULT_FAIRWAY);
+        s
     }
 
     pub fn load(path: &Path) -> Result<Self, InputError> {

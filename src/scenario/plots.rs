@@ -279,6 +279,37 @@ pub fn manoeuvre_figures(name: &str, cases: &[(String, &[Sample])]) -> Vec<Figur
 }
 
 /// A fairway's legs (coloured, labelled), bank toes (black) and, optionally, a route's track.
+/// The fairway's bank toes, in black, east against north.
+fn bank_lines(g: &crate::fairway::geometry::Geometry) -> impl Iterator<Item = Line> + '_ {
+    g.banks.iter().map(|b| {
+        let mut l = Line::new("", b.polyline().iter().map(|q| (q[1], q[0])).collect());
+        l.black = true;
+        l
+    })
+}
+
+/// A traffic run's tracks over its fairway's bank toes: one line per vessel, [north, east]
+/// points.
+pub fn traffic_figure(
+    name: &str,
+    g: &crate::fairway::geometry::Geometry,
+    tracks: &[(String, Vec<[f64; 2]>)],
+) -> Figure {
+    let mut lines: Vec<Line> = bank_lines(g).collect();
+    lines.extend(
+        tracks
+            .iter()
+            .map(|(v, p)| Line::new(v.clone(), p.iter().map(|q| (q[1], q[0])).collect())),
+    );
+    Figure {
+        stem: "tracks".into(),
+        title: format!("{name}: vessel tracks and bank toes"),
+        x_label: "east (m)".into(),
+        panels: vec![panel("north (m)", lines)],
+        equal_aspect: true,
+    }
+}
+
 pub fn fairway_figure(
     f: &crate::fairway::Fairway,
     g: &crate::fairway::geometry::Geometry,
@@ -294,11 +325,7 @@ pub fn fairway_figure(
             )
         })
         .collect();
-    for b in &g.banks {
-        let mut l = Line::new("", b.polyline().iter().map(|q| (q[1], q[0])).collect());
-        l.black = true;
-        lines.push(l);
-    }
+    lines.extend(bank_lines(g));
     if let Some(r) = route {
         lines.push(Line::new(
             "route",

@@ -16,8 +16,8 @@
 //! lookahead_l = 2.0                # LOS lookahead, ship lengths
 //! acceptance_l = 2.0               # waypoint acceptance radius, ship lengths
 //! turn_radius_l = 3.0              # wheel over R tan(turn / 2) before a turn, ship lengths
-//! kp = 1.0                         # PD heading gains
-//! kd_s = 20.0
+//! kp = 2.0                         # PD heading gains
+//! kd_s = 60.0
 //! speed_ti_s = 60.0                # PI speed integral time
 //! slow_down_l = 8.0                # a lower limit ahead is taken up this far before it
 //! follow_gap_l = 2.0               # smallest gap to a vessel ahead in the lane, ship lengths

@@ -23,18 +23,29 @@ pub struct TrafficRun {
     pub wall_s: f64,
     /// The tracks, CSV.
     pub tracks_csv: String,
+    /// Each vessel's recorded positions [north, east], by world id, with its name.
+    pub paths: std::collections::BTreeMap<usize, (String, Vec<[f64; 2]>)>,
 }
 
 pub const TRACKS_HEADER: &str = "t_s,id,vessel,x_m,y_m,heading_deg,speed_kn,rudder_deg,rpm,ukc_m,squat_m,cross_track_m,lat_deg,lon_deg";
 
 /// Append the tracks' rows of the world's present state.
-fn record(t: &Traffic, out: &mut String) {
+fn record(
+    t: &Traffic,
+    out: &mut String,
+    paths: &mut std::collections::BTreeMap<usize, (String, Vec<[f64; 2]>)>,
+) {
     let w = &t.world;
     let origin = match &w.waterway {
         Waterway::Fairway(f) => f.fairway.origin,
         _ => None,
     };
     for (i, v) in w.vessels.iter().enumerate() {
+        paths
+            .entry(w.ids[i])
+            .or_insert_with(|| (v.name.clone(), Vec::new()))
+            .1
+            .push([v.state[0], v.state[1]]);
         let xt = match &w.helms[i] {
             Helm::Route(r) => r.cross_track_m,
             _ => 0.0,
@@ -73,13 +84,14 @@ impl Scenario {
         let every = ((self.file.output.record_interval_s / dt).round() as u64).max(1);
         let mut tracks = String::from(TRACKS_HEADER);
         tracks.push('\n');
+        let mut paths = std::collections::BTreeMap::new();
         let start = Instant::now();
         let mut steps = 0u64;
         while !traffic.done() {
             traffic.step()?;
             steps += 1;
             if steps.is_multiple_of(every) {
-                record(&traffic, &mut tracks);
+                record(&traffic, &mut tracks, &mut paths);
             }
         }
         Ok(TrafficRun {
@@ -87,6 +99,7 @@ impl Scenario {
             steps,
             wall_s: start.elapsed().as_secs_f64(),
             tracks_csv: tracks,
+            paths,
         })
     }
 }
@@ -98,14 +111,14 @@ fn opt(x: Option<f64>) -> String {
 /// One row per arrival.
 pub fn transits_csv(t: &Traffic) -> String {
     let mut s = String::from(
-        "vessel,id,ship,from,to,status,due_s,entered_s,arrived_s,wait_s,transit_s,route_m,min_ukc_m,max_squat_m,max_cross_track_m,max_rudder_deg\n",
+        "vessel,id,ship,from,to,status,due_s,entered_s,arrived_s,wait_s,transit_s,ideal_s,route_m,min_ukc_m,max_squat_m,max_cross_track_m,max_rudder_deg\n",
     );
     for r in &t.transits {
         let wait = r.entered_s.map(|e| e - r.due_s);
         let transit = r.entered_s.zip(r.arrived_s).map(|(e, a)| a - e);
         let _ = writeln!(
             s,
-            "{},{},{},{},{},{},{:.1},{},{},{},{},{:.1},{},{:.4},{:.2},{:.2}",
+            "{},{},{},{},{},{},{:.1},{},{},{},{},{:.1},{:.1},{},{:.4},{:.2},{:.2}",
             r.vessel,
             r.id.map_or(String::new(), |i| i.to_string()),
             r.ship,
@@ -117,6 +130,7 @@ pub fn transits_csv(t: &Traffic) -> String {
             opt(r.arrived_s),
             opt(wait),
             opt(transit),
+            r.ideal_s,
             r.route_m,
             if r.min_ukc_m.is_finite() {
                 format!("{:.3}", r.min_ukc_m)

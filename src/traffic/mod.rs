@@ -64,6 +64,9 @@ pub struct Transit {
     pub entered_s: Option<f64>,
     pub arrived_s: Option<f64>,
     pub route_m: f64,
+    /// The route's time at the service speed held to each leg's limit, s: the transit
+    /// without acceleration, turns or traffic.
+    pub ideal_s: f64,
     pub min_ukc_m: f64,
     pub max_squat_m: f64,
     /// Largest distance off its lane, m.
@@ -136,6 +139,13 @@ pub fn route_track(f: &crate::fairway::Fairway, r: &route::Route) -> Track {
     }
 }
 
+/// The time to sail a track at `speed` held to each segment's limit, s.
+pub fn ideal_time_s(t: &Track, speed: f64) -> f64 {
+    (0..t.segments())
+        .map(|k| t.segment_length_m(k) / speed.min(t.speed_limit_m_s[k]))
+        .sum()
+}
+
 /// The track from `along_m` on: the point there, then the rest.
 fn track_from(t: &Track, along_m: f64) -> Track {
     let mut left = along_m;
@@ -194,6 +204,7 @@ impl Traffic {
                     entered_s: None,
                     arrived_s: None,
                     route_m: tracks[&(at, a.destination)].length_m(),
+                    ideal_s: ideal_time_s(&tracks[&(at, a.destination)], e.service_speed_m_s),
                     min_ukc_m: f64::INFINITY,
                     max_squat_m: 0.0,
                     max_cross_track_m: 0.0,

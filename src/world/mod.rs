@@ -71,7 +71,7 @@ pub struct Felt {
     pub other_ships_area_m2: f64,
     /// Under-keel clearance at the deepest point, m.
     pub ukc_m: f64,
-    /// The nearest vessel ahead in the same lane, going the same way, among the pairs.
+    /// The nearest vessel ahead in this vessel's lane, among the pairs ([`ahead_of`]).
     pub ahead: Option<Ahead>,
 }
 
@@ -84,17 +84,20 @@ pub struct Ahead {
     pub speed_m_s: f64,
 }
 
-/// The vessel `other` as ahead of `own`: in front of its midship, within the sum of the two
-/// beams of its centreline (the same lane) and heading within 90 deg of its heading.
+/// The vessel `other` as ahead of `own`: in front of its midship and in its lane (its
+/// midship within half the two beams plus a quarter of `own`'s beam of `own`'s centreline, so
+/// that a ship meeting in the other lane of even a narrow two-way leg is not in it). Its speed
+/// is its speed along `own`'s heading, never below zero: a ship stopped across the lane, or
+/// coming the other way in it, is an obstacle to stop for.
 pub fn ahead_of(own: &ship_ship::Hull, other: &ship_ship::Hull) -> Option<Ahead> {
     let (s, c) = own.psi.sin_cos();
     let (dx, dy) = (other.x - own.x, other.y - own.y);
     let along = dx * c + dy * s;
     let lateral = (-dx * s + dy * c).abs();
-    let cos_rel = (other.psi - own.psi).cos();
-    (along > 0.0 && lateral < own.beam + other.beam && cos_rel > 0.0).then_some(Ahead {
+    let lane = 0.5 * (own.beam + other.beam) + 0.25 * own.beam;
+    (along > 0.0 && lateral < lane).then_some(Ahead {
         gap_m: along - 0.5 * (own.lpp + other.lpp),
-        speed_m_s: other.speed * cos_rel,
+        speed_m_s: (other.speed * (other.psi - own.psi).cos()).max(0.0),
     })
 }
 
