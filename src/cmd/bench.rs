@@ -57,15 +57,11 @@ pub fn bench_cmd(cmd: BenchCmd) -> anyhow::Result<()> {
     let vs = (a.vessels as u64 * a.steps) as f64;
     let st = bench::stats(&w);
     let per = |d: std::time::Duration| 1e9 * d.as_secs_f64() / vs;
-    let s = w.stage_times;
-    let stages = [
-        ("sense", per(s.sense)),
-        ("pairs", per(s.pairs)),
-        ("per_vessel", per(s.per_vessel)),
-        ("helm", per(s.helm)),
-        ("integrate", per(s.integrate)),
-        ("events", per(s.events)),
-    ];
+    let stages: Vec<(&str, f64)> = narrows::world::STAGES
+        .iter()
+        .zip(w.stage_times.by_stage)
+        .map(|(k, d)| (*k, per(d)))
+        .collect();
     let threads = rayon::current_num_threads();
     if a.json {
         let v = serde_json::json!({
@@ -96,7 +92,7 @@ pub fn bench_cmd(cmd: BenchCmd) -> anyhow::Result<()> {
         a.steps as f64 * w.dt / wall
     );
     println!("per stage, ns per vessel-step (stage wall time; profiling adds a little):");
-    for (k, v) in stages {
+    for (k, v) in &stages {
         println!("  {k:<11} {v:>8.1}");
     }
     println!(

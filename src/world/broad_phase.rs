@@ -3,9 +3,11 @@
 //! candidate pairs, in a fixed order (i < j, sorted), so that every vessel sums its pair
 //! contributions in the same order on any machine.
 //!
-//! The hierarchy is kept between steps: each step updates every leaf's box and rebuilds the
-//! tree over them (binned SAH; plain refitting degrades as vessels move), reusing its
-//! workspace, so a step allocates nothing once the first has sized the buffers.
+//! The hierarchy is kept between steps: each step updates every leaf's box, refits the tree
+//! and lets parry2d re-optimise a part of it (`optimize_incremental`: plain refitting degrades
+//! as vessels move), then traverses the tree against itself for the overlapping leaves, each
+//! pair once. The workspace is reused, so a step allocates nothing once the first has sized
+//! the buffers. The pairs do not depend on the tree's shape, only on the boxes.
 //!
 //! Choice: a hull's box is inflated by [`INTERACTION_RANGE_L`] of its own length on every
 //! side. Two boxes then overlap whenever the hulls are within 2 (L1 + L2) of each other, which
@@ -81,17 +83,16 @@ impl BroadPhase {
             for (i, b) in self.boxes.iter().enumerate() {
                 self.bvh.insert_or_update_partially(*b, i as u32, 0.0);
             }
-            self.bvh
-                .rebuild(&mut self.workspace, BvhBuildStrategy::default());
+            self.bvh.refit(&mut self.workspace);
+            self.bvh.optimize_incremental(&mut self.workspace);
         }
-        for (i, b) in self.boxes.iter().enumerate() {
-            for j in self.bvh.intersect_aabb(b) {
-                let j = j as usize;
-                if j > i {
-                    self.pairs.push((i, j));
-                }
-            }
-        }
+        // The tree against itself: every overlapping pair of leaves once.
+        let pairs = &mut self.pairs;
+        self.bvh
+            .traverse_bvtt_single_tree::<false>(&mut self.workspace, &mut |a, b| {
+                let (a, b) = (a as usize, b as usize);
+                pairs.push((a.min(b), a.max(b)));
+            });
         self.pairs.sort_unstable();
     }
 }
@@ -151,7 +152,11 @@ mod tests {
                 })
                 .collect();
             let mut bp = BroadPhase::default();
-            for _step in 0..5 {
+            for step in 0..30 {
+                // Vessels leave now and then (the tree is built anew).
+                if step % 10 == 9 {
+                    ships.pop();
+                }
                 let boxes: Vec<Aabb> = ships
                     .iter()
                     .map(|(p, psi, l)| hull_box(*p, *psi, *l, 0.16 * l, INTERACTION_RANGE_L * l))

@@ -115,15 +115,24 @@ impl Felt {
     }
 }
 
-/// Wall time per stage, summed over the steps.
+/// The stages of a step, in order (design.md, "One step of the world").
+pub const STAGES: [&str; 7] = [
+    "sense",
+    "broad_phase",
+    "pairs",
+    "per_vessel",
+    "helm",
+    "integrate",
+    "events",
+];
+
+/// A stage of the step.
+type Stage = fn(&mut World);
+
+/// Wall time per stage ([`STAGES`] order), summed over the steps.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct StageTimes {
-    pub sense: Duration,
-    pub pairs: Duration,
-    pub per_vessel: Duration,
-    pub helm: Duration,
-    pub integrate: Duration,
-    pub events: Duration,
+    pub by_stage: [Duration; STAGES.len()],
     pub steps: u64,
 }
 
@@ -168,6 +177,8 @@ pub struct World {
     /// costs about as much as a small stage).
     pub profile: bool,
     pub stage_times: StageTimes,
+    /// A divergence found by the integrate stage, until the step returns it.
+    diverged: Option<Divergence>,
 }
 
 impl World {
@@ -201,9 +212,11 @@ impl World {
             pair_counts: PairCounts::default(),
             profile: false,
             stage_times: StageTimes::default(),
+            diverged: None,
         };
         // The initial state's water, forces and squat, for the first record; no time passes.
         w.sense();
+        w.broad_phase();
         w.pairs();
         w.per_vessel(0.0);
         w
@@ -265,40 +278,32 @@ impl World {
         self.ids.binary_search(&id).ok()
     }
 
-    /// One step of the world.
+    /// One step of the world: the stages of [`STAGES`], each timed when `profile` is set.
     pub fn step(&mut self) -> Result<(), Divergence> {
-        if !self.profile {
-            self.sense();
-            self.pairs();
-            self.per_vessel(self.dt);
-            self.helm();
-            self.integrate()?;
-            self.events();
-            self.stage_times.steps += 1;
-            return Ok(());
+        let stages: [Stage; STAGES.len()] = [
+            |w| w.sense(),
+            World::broad_phase,
+            World::pairs,
+            |w| w.per_vessel(w.dt),
+            World::helm,
+            |w| {
+                w.diverged = w.integrate().err();
+            },
+            World::events,
+        ];
+        for (k, stage) in stages.iter().enumerate() {
+            if self.profile {
+                let t = Instant::now();
+                stage(self);
+                self.stage_times.by_stage[k] += t.elapsed();
+            } else {
+                stage(self);
+            }
+            if let Some(e) = self.diverged.take() {
+                return Err(e);
+            }
         }
-        let dt = self.dt;
-        let t0 = Instant::now();
-        self.sense();
-        let t1 = Instant::now();
-        self.pairs();
-        let t2 = Instant::now();
-        self.per_vessel(dt);
-        let t3 = Instant::now();
-        self.helm();
-        let t4 = Instant::now();
-        self.integrate()?;
-        let t5 = Instant::now();
-        self.events();
-        let t6 = Instant::now();
-        let s = &mut self.stage_times;
-        s.sense += t1 - t0;
-        s.pairs += t2 - t1;
-        s.per_vessel += t3 - t2;
-        s.helm += t4 - t3;
-        s.integrate += t5 - t4;
-        s.events += t6 - t5;
-        s.steps += 1;
+        self.stage_times.steps += 1;
         Ok(())
     }
 
@@ -319,10 +324,8 @@ impl World {
         }
     }
 
-    /// Stage 2: the broad phase; then every candidate pair's blockage and ship-to-ship forces,
-    /// evaluated in parallel into the pair workspace, and summed into both vessels in the
-    /// pairs' fixed order.
-    pub fn pairs(&mut self) {
+    /// Stage 2: the broad phase's candidate pairs.
+    pub fn broad_phase(&mut self) {
         self.broad.update(self.vessels.iter().map(|v| {
             hull_box(
                 [v.state[0], v.state[1]],
@@ -332,6 +335,12 @@ impl World {
                 INTERACTION_RANGE_L * v.ship.lpp,
             )
         }));
+    }
+
+    /// Stage 3: every candidate pair's blockage and ship-to-ship forces, evaluated in
+    /// parallel into the pair workspace, and summed into both vessels in the pairs' fixed
+    /// order.
+    pub fn pairs(&mut self) {
         let (vessels, felt) = (&self.vessels, &self.felt);
         let (models, policy) = (self.models, self.policy);
         let eval = |&(i, j): &(usize, usize)| pair_effect(vessels, felt, i, j, &models, policy);
