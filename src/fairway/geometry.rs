@@ -57,8 +57,9 @@ struct Corridor {
     station0: f64,
     /// The direction, rad from north.
     heading: f64,
-    /// The bank pieces made from this corridor (a range of `Geometry::banks`): the usual
-    /// nearest ones, tried first so that the search prunes early.
+    /// The bank pieces made from this corridor, as a range of `Geometry::own_pieces` (sorted
+    /// by where they lie along the corridor): the few beside a point are usually the nearest,
+    /// tried first so that the search prunes early.
     own: (u32, u32),
 }
 
@@ -145,7 +146,13 @@ pub struct Geometry {
     corridor_bvh: Bvh,
     bank_bvh: Bvh,
     legs: Vec<LegSection>,
+    /// Each corridor's own pieces: (along-corridor parameter of the piece's middle, piece),
+    /// sorted by the parameter within each corridor's range.
+    own_pieces: Vec<(f64, u32)>,
 }
+
+/// Own pieces tried first on each side of a point's place along its corridor.
+const SEED_PIECES: usize = 3;
 
 #[derive(Debug, Clone, Copy)]
 struct LegSection {
@@ -298,8 +305,21 @@ impl Geometry {
             }
             own.push((first, banks.len() as u32 - first));
         }
-        for (c, range) in corridors.iter_mut().zip(own) {
-            c.own = range;
+        let mut own_pieces = Vec::new();
+        for (c, (first, count)) in corridors.iter_mut().zip(own) {
+            let start = own_pieces.len();
+            for i in first..first + count {
+                let pl = banks[i as usize].polyline();
+                let mid = pl[pl.len() / 2];
+                let mid = if pl.len() == 2 {
+                    [0.5 * (pl[0][0] + pl[1][0]), 0.5 * (pl[0][1] + pl[1][1])]
+                } else {
+                    mid
+                };
+                own_pieces.push((c.project2(mid).1, i));
+            }
+            own_pieces[start..].sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+            c.own = (start as u32, count);
         }
         let bank_bvh = Bvh::from_iter(
             BvhBuildStrategy::default(),
@@ -312,6 +332,7 @@ impl Geometry {
             corridor_bvh,
             bank_bvh,
             legs: f.legs.iter().map(leg_section).collect(),
+            own_pieces,
         }
     }
 
@@ -355,7 +376,9 @@ impl Geometry {
             }
         };
         let (first, count) = c.own;
-        for i in first..first + count {
+        let own = &self.own_pieces[first as usize..(first + count) as usize];
+        let k = own.partition_point(|(tm, _)| *tm < t);
+        for &(_, i) in &own[k.saturating_sub(SEED_PIECES)..(k + SEED_PIECES).min(own.len())] {
             consider(&mut best, i);
         }
         self.bank_bvh.traverse(|node| {

@@ -21,10 +21,9 @@ use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy, BvhWorkspace};
 /// A hull's box is inflated by this many of its lengths on every side.
 pub const INTERACTION_RANGE_L: f64 = 2.0;
 
-/// The axis-aligned box of a hull of length `lpp` and beam `beam` at [north, east] `p` and
-/// heading `psi`, inflated by `margin` on every side.
-pub fn hull_box(p: [f64; 2], psi: f64, lpp: f64, beam: f64, margin: f64) -> Aabb {
-    let (s, c) = psi.sin_cos();
+/// The axis-aligned box of a hull of length `lpp` and beam `beam` at [north, east] `p` with
+/// heading sine and cosine `(s, c)`, inflated by `margin` on every side.
+pub fn hull_box(p: [f64; 2], (s, c): (f64, f64), lpp: f64, beam: f64, margin: f64) -> Aabb {
     // Half extents of the rotated rectangle along north and east.
     let hn = 0.5 * (lpp * c.abs() + beam * s.abs()) + margin;
     let he = 0.5 * (lpp * s.abs() + beam * c.abs()) + margin;
@@ -159,7 +158,9 @@ mod tests {
                 }
                 let boxes: Vec<Aabb> = ships
                     .iter()
-                    .map(|(p, psi, l)| hull_box(*p, *psi, *l, 0.16 * l, INTERACTION_RANGE_L * l))
+                    .map(|(p, psi, l)| {
+                        hull_box(*p, psi.sin_cos(), *l, 0.16 * l, INTERACTION_RANGE_L * l)
+                    })
                     .collect();
                 bp.update(boxes.iter().copied());
                 assert_eq!(bp.pairs, brute(&boxes), "seed {seed}, n {n}");
@@ -176,7 +177,7 @@ mod tests {
     #[test]
     fn hull_box_holds_the_hull() {
         for psi in [0.0, 0.3, 1.0, 2.5, -0.7] {
-            let b = hull_box([10.0, -20.0], psi, 100.0, 20.0, 0.0);
+            let b = hull_box([10.0, -20.0], f64::sin_cos(psi), 100.0, 20.0, 0.0);
             let (s, c) = f64::sin_cos(psi);
             for (along, across) in [(50.0, 10.0), (50.0, -10.0), (-50.0, 10.0), (-50.0, -10.0)] {
                 let n = 10.0 + along * c - across * s;

@@ -7,7 +7,7 @@
 //! starboard). It is convex, so parry2d's GJK answers exactly; a rectangle would call a bow
 //! passing close by a shoulder a contact.
 
-use parry2d_f64::math::{Pose, Vector};
+use parry2d_f64::math::{Pose, Rot2, Vector};
 use parry2d_f64::query;
 use parry2d_f64::shape::ConvexPolygon;
 
@@ -37,8 +37,13 @@ pub fn touching(a: &Hull, b: &Hull) -> bool {
     if dx * dx + dy * dy > reach * reach {
         return false;
     }
-    let pa = Pose::new(Vector::new(a.x, a.y), a.psi);
-    let pb = Pose::new(Vector::new(b.x, b.y), b.psi);
+    let pose = |h: &Hull| {
+        Pose::from_parts(
+            Vector::new(h.x, h.y),
+            Rot2::from_cos_sin_unchecked(h.cos_psi, h.sin_psi),
+        )
+    };
+    let (pa, pb) = (pose(a), pose(b));
     query::intersection_test(&pa, &outline(a.lpp, a.beam), &pb, &outline(b.lpp, b.beam))
         .is_ok_and(|r| r.intersecting)
 }
@@ -48,16 +53,7 @@ mod tests {
     use super::*;
 
     fn hull(x: f64, y: f64, psi_deg: f64) -> Hull {
-        Hull {
-            x,
-            y,
-            psi: psi_deg.to_radians(),
-            speed: 1.0,
-            lpp: 120.0,
-            beam: 20.0,
-            draught: 8.0,
-            depth: 10.0,
-        }
+        Hull::new(x, y, psi_deg.to_radians(), 1.0, 120.0, 20.0, 8.0, 10.0)
     }
 
     #[test]

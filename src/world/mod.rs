@@ -90,14 +90,14 @@ pub struct Ahead {
 /// is its speed along `own`'s heading, never below zero: a ship stopped across the lane, or
 /// coming the other way in it, is an obstacle to stop for.
 pub fn ahead_of(own: &ship_ship::Hull, other: &ship_ship::Hull) -> Option<Ahead> {
-    let (s, c) = own.psi.sin_cos();
+    let (s, c) = (own.sin_psi, own.cos_psi);
     let (dx, dy) = (other.x - own.x, other.y - own.y);
     let along = dx * c + dy * s;
     let lateral = (-dx * s + dy * c).abs();
     let lane = 0.5 * (own.beam + other.beam) + 0.25 * own.beam;
     (along > 0.0 && lateral < lane).then_some(Ahead {
         gap_m: along - 0.5 * (own.lpp + other.lpp),
-        speed_m_s: (other.speed * (other.psi - own.psi).cos()).max(0.0),
+        speed_m_s: (other.speed * own.cos_between(other)).max(0.0),
     })
 }
 
@@ -168,6 +168,9 @@ pub struct World {
     pub events: events::Log,
     /// Vessels stopped by a contact, on a bank or with another hull (not integrated).
     pub stranded: Vec<bool>,
+    /// Each vessel as the pair models see it, refreshed before the broad phase and before the
+    /// events (workspace).
+    pub hulls: Vec<ship_ship::Hull>,
     /// The candidate pairs of this step.
     pub broad: BroadPhase,
     /// Each candidate pair's effect this step (workspace, in the pairs' order).
@@ -207,6 +210,7 @@ impl World {
             felt: vec![Felt::empty(local); n],
             events: events::Log::new(n),
             stranded: vec![false; n],
+            hulls: Vec::with_capacity(n),
             broad: BroadPhase::default(),
             pair_out: Vec::new(),
             pair_counts: PairCounts::default(),
@@ -324,15 +328,33 @@ impl World {
         }
     }
 
+    /// Every vessel's hull as the pair models see it, from its state and water now.
+    fn refresh_hulls(&mut self) {
+        let (vessels, felt) = (&self.vessels, &self.felt);
+        if vessels.len() >= PARALLEL_MIN_VESSELS {
+            vessels
+                .par_iter()
+                .zip(felt.par_iter())
+                .with_min_len(PARALLEL_CHUNK)
+                .map(|(v, f)| hull(v, f))
+                .collect_into_vec(&mut self.hulls);
+        } else {
+            self.hulls.clear();
+            self.hulls
+                .extend(vessels.iter().zip(felt).map(|(v, f)| hull(v, f)));
+        }
+    }
+
     /// Stage 2: the broad phase's candidate pairs.
     pub fn broad_phase(&mut self) {
-        self.broad.update(self.vessels.iter().map(|v| {
+        self.refresh_hulls();
+        self.broad.update(self.hulls.iter().map(|h| {
             hull_box(
-                [v.state[0], v.state[1]],
-                v.state[2],
-                v.ship.lpp,
-                v.ship.beam,
-                INTERACTION_RANGE_L * v.ship.lpp,
+                [h.x, h.y],
+                (h.sin_psi, h.cos_psi),
+                h.lpp,
+                h.beam,
+                INTERACTION_RANGE_L * h.lpp,
             )
         }));
     }
@@ -341,9 +363,10 @@ impl World {
     /// parallel into the pair workspace, and summed into both vessels in the pairs' fixed
     /// order.
     pub fn pairs(&mut self) {
-        let (vessels, felt) = (&self.vessels, &self.felt);
+        let (vessels, felt, hulls) = (&self.vessels, &self.felt, &self.hulls);
         let (models, policy) = (self.models, self.policy);
-        let eval = |&(i, j): &(usize, usize)| pair_effect(vessels, felt, i, j, &models, policy);
+        let eval =
+            |&(i, j): &(usize, usize)| pair_effect(vessels, felt, hulls, i, j, &models, policy);
         if self.broad.pairs.len() >= PARALLEL_MIN_VESSELS {
             self.broad
                 .pairs
@@ -535,25 +558,24 @@ impl World {
                 .set(i, id, EventKind::BankContact, bank, t, dt, p);
             self.stranded[i] |= bank;
         }
-        // Hull contact and domains, on the broad phase's pairs (both are well within range).
+        // Hull contact and domains, on the broad phase's pairs (both are well within range),
+        // from the hulls where they are now.
+        self.refresh_hulls();
         let domain = self.models.domain;
         self.events.begin_pairs();
         for k in 0..self.broad.pairs.len() {
             let (i, j) = self.broad.pairs[k];
-            let (a, b) = (
-                hull(&self.vessels[i], &self.felt[i]),
-                hull(&self.vessels[j], &self.felt[j]),
-            );
+            let (a, b) = (&self.hulls[i], &self.hulls[j]);
             let ids = (self.ids[i], self.ids[j]);
             let mid = [0.5 * (a.x + b.x), 0.5 * (a.y + b.y)];
-            let class = || ship_ship::colreg::classify(&a, &b);
-            if contact::touching(&a, &b) {
+            let class = || ship_ship::colreg::classify(a, b);
+            if contact::touching(a, b) {
                 self.events
                     .pair_holds(ids, EventKind::HullContact, t, dt, mid, class);
                 self.stranded[i] = true;
                 self.stranded[j] = true;
             }
-            if domain.violated(&a, &b) || domain.violated(&b, &a) {
+            if domain.violated(a, b) || domain.violated(b, a) {
                 self.events
                     .pair_holds(ids, EventKind::NearMiss, t, dt, mid, class);
             }
@@ -576,15 +598,17 @@ pub struct PairEffect {
 }
 
 /// Evaluate pair (i, j) from the vessels' states and this step's water (read only).
+#[allow(clippy::too_many_arguments)]
 fn pair_effect(
     vessels: &[Vessel],
     felt: &[Felt],
+    hulls: &[ship_ship::Hull],
     i: usize,
     j: usize,
     models: &Models,
     policy: ValidityPolicy,
 ) -> PairEffect {
-    let (a, b) = (hull(&vessels[i], &felt[i]), hull(&vessels[j], &felt[j]));
+    let (a, b) = (&hulls[i], &hulls[j]);
     // Blockage: the other ship's section, weighed by how much of it is alongside and, in open
     // water, by how much of its beam lies within Barrass's width of influence (so that it fades
     // in smoothly); in a channel it blocks the same cross-section.
@@ -600,28 +624,28 @@ fn pair_effect(
         lateral_share * ship_ship::alongside_fraction(own, other) * other.beam * other.draught
     };
     PairEffect {
-        area: [area(&a, &b, i), area(&b, &a, j)],
-        kind: ship_ship::classify(&a, &b),
-        ahead: [ahead_of(&a, &b), ahead_of(&b, &a)],
+        area: [area(a, b, i), area(b, a, j)],
+        kind: ship_ship::classify(a, b),
+        ahead: [ahead_of(a, b), ahead_of(b, a)],
         pair: match models.ship_ship {
             ShipShipModel::None => None,
-            ShipShipModel::Varyani => ship_ship::varyani(&a, &b, &models.varyani, policy),
+            ShipShipModel::Varyani => ship_ship::varyani(a, b, &models.varyani, policy),
         },
     }
 }
 
 /// A vessel as the pair models see it.
 fn hull(v: &Vessel, f: &Felt) -> ship_ship::Hull {
-    ship_ship::Hull {
-        x: v.state[0],
-        y: v.state[1],
-        psi: v.state[2],
-        speed: v.speed(),
-        lpp: v.ship.lpp,
-        beam: v.ship.beam,
-        draught: v.ship.draught,
-        depth: f.local.depth_m,
-    }
+    ship_ship::Hull::new(
+        v.state[0],
+        v.state[1],
+        v.state[2],
+        v.speed(),
+        v.ship.lpp,
+        v.ship.beam,
+        v.ship.draught,
+        f.local.depth_m,
+    )
 }
 
 /// Under-keel clearance at the deepest end, m: depth minus the static draught at bow and

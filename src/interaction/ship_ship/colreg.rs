@@ -79,16 +79,7 @@ mod tests {
     use super::*;
 
     fn hull(x: f64, y: f64, psi_deg: f64) -> Hull {
-        Hull {
-            x,
-            y,
-            psi: psi_deg.to_radians(),
-            speed: 1.0,
-            lpp: 100.0,
-            beam: 20.0,
-            draught: 8.0,
-            depth: 10.0,
-        }
+        Hull::new(x, y, psi_deg.to_radians(), 1.0, 100.0, 20.0, 8.0, 10.0)
     }
 
     #[test]

@@ -43,7 +43,7 @@ impl Domain {
         let Some((a, b)) = self.semi_axes_l() else {
             return false;
         };
-        let (s, c) = own.psi.sin_cos();
+        let (s, c) = (own.sin_psi, own.cos_psi);
         let (dx, dy) = (other.x - own.x, other.y - own.y);
         let along = (dx * c + dy * s) / (a * own.lpp);
         let across = (-dx * s + dy * c) / (b * own.lpp);
@@ -56,16 +56,7 @@ mod tests {
     use super::*;
 
     fn hull(x: f64, y: f64, psi_deg: f64, lpp: f64) -> Hull {
-        Hull {
-            x,
-            y,
-            psi: psi_deg.to_radians(),
-            speed: 1.0,
-            lpp,
-            beam: 20.0,
-            draught: 8.0,
-            depth: 10.0,
-        }
+        Hull::new(x, y, psi_deg.to_radians(), 1.0, lpp, 20.0, 8.0, 10.0)
     }
 
     #[test]

@@ -56,14 +56,46 @@ pub struct Hull {
     pub draught: f64,
     /// Local depth, m.
     pub depth: f64,
+    /// sin and cos of `psi`, kept with it (a pair's geometry needs them many times).
+    pub sin_psi: f64,
+    pub cos_psi: f64,
 }
 
 impl Hull {
-    fn forward(&self) -> (f64, f64) {
-        (self.psi.cos(), self.psi.sin())
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        x: f64,
+        y: f64,
+        psi: f64,
+        speed: f64,
+        lpp: f64,
+        beam: f64,
+        draught: f64,
+        depth: f64,
+    ) -> Hull {
+        let (sin_psi, cos_psi) = psi.sin_cos();
+        Hull {
+            x,
+            y,
+            psi,
+            speed,
+            lpp,
+            beam,
+            draught,
+            depth,
+            sin_psi,
+            cos_psi,
+        }
     }
-    fn starboard(&self) -> (f64, f64) {
-        (-self.psi.sin(), self.psi.cos())
+    pub fn forward(&self) -> (f64, f64) {
+        (self.cos_psi, self.sin_psi)
+    }
+    pub fn starboard(&self) -> (f64, f64) {
+        (-self.sin_psi, self.cos_psi)
+    }
+    /// cos(psi_a - psi_b) from the kept sines and cosines.
+    pub fn cos_between(&self, other: &Hull) -> f64 {
+        self.cos_psi * other.cos_psi + self.sin_psi * other.sin_psi
     }
 }
 
@@ -106,7 +138,7 @@ fn dot(p: (f64, f64), q: (f64, f64)) -> f64 {
 
 /// Classify a pair by its headings.
 pub fn classify(a: &Hull, b: &Hull) -> Kind {
-    let c = (a.psi - b.psi).cos();
+    let c = a.cos_between(b);
     let tol = PARALLEL_TOLERANCE_DEG.to_radians().cos();
     if c >= tol {
         Kind::Overtaking
@@ -241,16 +273,7 @@ mod tests {
     use super::*;
 
     fn hull(x: f64, y: f64, psi: f64, speed: f64) -> Hull {
-        Hull {
-            x,
-            y,
-            psi,
-            speed,
-            lpp: 120.0,
-            beam: 26.0,
-            draught: 8.7,
-            depth: 10.44,
-        }
+        Hull::new(x, y, psi, speed, 120.0, 26.0, 8.7, 10.44)
     }
 
     /// Table 4.4 geometry: the encounter is symmetric, both ships feel the same.
