@@ -123,6 +123,36 @@ impl Model {
     }
 }
 
+/// Every input name a model reports outside its box, so that a tally keeps one byte per input
+/// (its place here, plus one) instead of a string: the squat boxes' quantities, Varyani's
+/// ratios, and the other models' inputs.
+pub const INPUT_NAMES: [&str; 15] = [
+    "block_coefficient",
+    "l_over_b",
+    "b_over_t",
+    "h_over_t",
+    "blockage",
+    "fnh",
+    "speed_over_critical",
+    "sp_over_l",
+    "l1_over_l2",
+    "speed_ratio",
+    "eta0",
+    "u_prime",
+    "quadrant",
+    "ukc_over_draught",
+    "unlisted_input",
+];
+
+/// The tally's byte for an input name (the last name of [`INPUT_NAMES`] for one not listed).
+fn input_id(name: &str) -> u8 {
+    let k = INPUT_NAMES
+        .iter()
+        .position(|n| n.as_ptr() == name.as_ptr() || *n == name)
+        .unwrap_or(INPUT_NAMES.len() - 1);
+    k as u8 + 1
+}
+
 /// Evaluations outside the box, per model.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Exceedance {
@@ -130,30 +160,33 @@ pub struct Exceedance {
     pub steps: u64,
     /// Simulated time spent outside, s.
     pub time_s: f64,
-    /// The inputs found outside, in the order first seen (up to four).
-    pub inputs: [Option<&'static str>; 4],
+    /// The inputs found outside, in the order first seen (up to four), as places in
+    /// [`INPUT_NAMES`] plus one (0: none).
+    inputs: [u8; 4],
 }
 
 impl Exceedance {
-    /// The inputs found outside, joined for a report: `h_over_t, block_coefficient`.
-    pub fn inputs_text(&self) -> String {
+    /// The inputs found outside, in the order first seen.
+    pub fn inputs(&self) -> impl Iterator<Item = &'static str> + '_ {
         self.inputs
             .iter()
-            .flatten()
-            .copied()
-            .collect::<Vec<_>>()
-            .join(", ")
+            .filter(|k| **k > 0)
+            .map(|k| INPUT_NAMES[*k as usize - 1])
+    }
+    /// The inputs found outside, joined for a report: `h_over_t, block_coefficient`.
+    pub fn inputs_text(&self) -> String {
+        self.inputs().collect::<Vec<_>>().join(", ")
     }
     /// Note an input found outside, if it is new and there is room.
-    fn add_input(&mut self, input: &'static str) {
-        if !self.inputs.contains(&Some(input))
-            && let Some(free) = self.inputs.iter_mut().find(|x| x.is_none())
+    fn add_input(&mut self, id: u8) {
+        if !self.inputs.contains(&id)
+            && let Some(free) = self.inputs.iter_mut().find(|x| **x == 0)
         {
-            *free = Some(input);
+            *free = id;
         }
     }
     pub fn first_input(&self) -> Option<&'static str> {
-        self.inputs[0]
+        self.inputs().next()
     }
 }
 
@@ -170,7 +203,7 @@ impl ValidityTally {
         e.steps += 1;
         e.time_s += dt;
         for input in inputs {
-            e.add_input(input);
+            e.add_input(input_id(input));
         }
     }
     pub fn get(&self, model: Model) -> Exceedance {
@@ -188,8 +221,8 @@ impl ValidityTally {
         for (e, o) in self.slots.iter_mut().zip(&other.slots) {
             e.steps += o.steps;
             e.time_s += o.time_s;
-            for input in o.inputs.iter().flatten() {
-                e.add_input(input);
+            for &id in o.inputs.iter().filter(|k| **k > 0) {
+                e.add_input(id);
             }
         }
     }
@@ -218,20 +251,49 @@ mod tests {
     }
 
     #[test]
+    fn every_input_a_model_reports_is_listed() {
+        use crate::interaction::ship_ship::varyani::RATIO_NAMES;
+        use crate::interaction::squat::Quantity;
+        let used = Quantity::ALL
+            .iter()
+            .map(|q| q.name())
+            .chain(RATIO_NAMES)
+            .chain(["eta0", "u_prime", "quadrant", "ukc_over_draught"]);
+        for name in used {
+            let id = input_id(name);
+            assert_eq!(INPUT_NAMES[id as usize - 1], name);
+            assert_ne!(name, "unlisted_input");
+        }
+        assert_eq!(
+            INPUT_NAMES[input_id("no_such") as usize - 1],
+            "unlisted_input"
+        );
+    }
+
+    #[test]
     fn tally_counts_steps_and_time() {
         let mut t = ValidityTally::default();
         assert!(t.is_clean());
         t.note(Model::Squat(Formula::Barrass2004), &["h_over_t"], 0.1);
         t.note(
             Model::Squat(Formula::Barrass2004),
-            &["speed", "h_over_t"],
+            &["fnh", "h_over_t"],
             0.1,
         );
         let e = t.get(Model::Squat(Formula::Barrass2004));
         assert_eq!(e.steps, 2);
         assert!((e.time_s - 0.2).abs() < 1e-12);
         assert_eq!(e.first_input(), Some("h_over_t"));
-        assert_eq!(e.inputs_text(), "h_over_t, speed");
+        assert_eq!(e.inputs_text(), "h_over_t, fnh");
         assert_eq!(t.exceeded().count(), 1);
+        // Merged into another tally: steps and time add, inputs keep their first order.
+        let mut u = ValidityTally::default();
+        u.note(Model::Squat(Formula::Barrass2004), &["blockage"], 0.1);
+        u.merge(&t);
+        let m = u.get(Model::Squat(Formula::Barrass2004));
+        assert_eq!(
+            (m.steps, m.inputs_text().as_str()),
+            (3, "blockage, h_over_t, fnh")
+        );
     }
 }
