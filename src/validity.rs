@@ -145,7 +145,7 @@ pub const INPUT_NAMES: [&str; 15] = [
 ];
 
 /// The tally's byte for an input name (the last name of [`INPUT_NAMES`] for one not listed).
-fn input_id(name: &str) -> u8 {
+pub fn input_id(name: &str) -> u8 {
     let k = INPUT_NAMES
         .iter()
         .position(|n| n.as_ptr() == name.as_ptr() || *n == name)
@@ -156,8 +156,9 @@ fn input_id(name: &str) -> u8 {
 /// Evaluations outside the box, per model.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Exceedance {
-    /// Steps in which the model was evaluated outside its box.
-    pub steps: u64,
+    /// Steps in which the model was evaluated outside its box (saturating: 2^32 steps of
+    /// 0.1 s are 13 years).
+    pub steps: u32,
     /// Simulated time spent outside, s.
     pub time_s: f64,
     /// The inputs found outside, in the order first seen (up to four), as places in
@@ -200,10 +201,20 @@ impl ValidityTally {
     /// Note that `model` was evaluated outside its box, on `inputs`, for one step of `dt` s.
     pub fn note(&mut self, model: Model, inputs: &[&'static str], dt: f64) {
         let e = &mut self.slots[model.slot()];
-        e.steps += 1;
+        e.steps = e.steps.saturating_add(1);
         e.time_s += dt;
         for input in inputs {
             e.add_input(input_id(input));
+        }
+    }
+
+    /// As [`Self::note`], with the inputs as [`input_id`]s.
+    pub fn note_ids(&mut self, model: Model, inputs: &[u8], dt: f64) {
+        let e = &mut self.slots[model.slot()];
+        e.steps = e.steps.saturating_add(1);
+        e.time_s += dt;
+        for &id in inputs {
+            e.add_input(id);
         }
     }
     pub fn get(&self, model: Model) -> Exceedance {
@@ -219,7 +230,7 @@ impl ValidityTally {
     /// Add another tally's exceedances to this one.
     pub fn merge(&mut self, other: &ValidityTally) {
         for (e, o) in self.slots.iter_mut().zip(&other.slots) {
-            e.steps += o.steps;
+            e.steps = e.steps.saturating_add(o.steps);
             e.time_s += o.time_s;
             for &id in o.inputs.iter().filter(|k| **k > 0) {
                 e.add_input(id);

@@ -101,20 +101,50 @@ impl Default for RouteHelmSpec {
     }
 }
 
-/// A route helmsman at work.
-#[derive(Debug, Clone, PartialEq)]
-pub struct RouteFollower {
-    pub track: Arc<Track>,
-    /// The segment steered along.
-    pub segment: usize,
+/// A route helmsman's settings for one ship length, in SI units: shared by every vessel of
+/// a fleet entry (they are the same for all of them).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RouteParams {
     pub los: Los,
-    pub heading: HeadingKeeper,
-    pub speed: SpeedPi,
-    /// The speed the vessel sails at where no limit holds it, m/s.
-    pub service_speed_m_s: f64,
+    pub kp: f64,
+    pub kd_s: f64,
+    pub speed_ti_s: f64,
     pub slow_down_m: f64,
     pub follow_gap_m: f64,
     pub follow_time_s: f64,
+}
+
+impl RouteParams {
+    /// The settings of `spec` for a ship of length `lpp` m.
+    pub fn new(spec: &RouteHelmSpec, lpp: f64) -> RouteParams {
+        RouteParams {
+            los: Los {
+                lookahead_m: spec.lookahead_l * lpp,
+                acceptance_m: spec.acceptance_l * lpp,
+                turn_radius_m: spec.turn_radius_l * lpp,
+            },
+            kp: spec.kp,
+            kd_s: spec.kd_s,
+            speed_ti_s: spec.speed_ti_s,
+            slow_down_m: spec.slow_down_l * lpp,
+            follow_gap_m: spec.follow_gap_l * lpp,
+            follow_time_s: spec.follow_time_s,
+        }
+    }
+}
+
+/// A route helmsman at work: the shared settings, and this vessel's own state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RouteFollower {
+    pub track: Arc<Track>,
+    pub params: Arc<RouteParams>,
+    /// The segment steered along.
+    pub segment: usize,
+    /// The neutral rudder angle the heading keeper acts about, rad.
+    pub neutral: f64,
+    pub speed: SpeedPi,
+    /// The speed the vessel sails at where no limit holds it, m/s.
+    pub service_speed_m_s: f64,
     /// The last cross-track error, m (positive: to starboard of the lane).
     pub cross_track_m: f64,
     /// The route's end has been reached.
@@ -126,33 +156,20 @@ impl RouteFollower {
     /// speed with its initial revolutions; `neutral` is its neutral rudder angle, rad.
     pub fn new(
         track: Arc<Track>,
-        spec: &RouteHelmSpec,
+        params: Arc<RouteParams>,
         vessel: &Vessel,
         service_speed_m_s: f64,
         neutral: f64,
     ) -> RouteFollower {
-        let l = vessel.ship.lpp;
         let mut speed = SpeedPi::new(vessel.state[3], vessel.rps);
-        speed.ti_s = spec.speed_ti_s;
+        speed.ti_s = params.speed_ti_s;
         RouteFollower {
             track,
+            params,
             segment: 0,
-            los: Los {
-                lookahead_m: spec.lookahead_l * l,
-                acceptance_m: spec.acceptance_l * l,
-                turn_radius_m: spec.turn_radius_l * l,
-            },
-            heading: HeadingKeeper {
-                heading: vessel.state[2],
-                kp: spec.kp,
-                kd_s: spec.kd_s,
-                neutral,
-            },
+            neutral,
             speed,
             service_speed_m_s,
-            slow_down_m: spec.slow_down_l * l,
-            follow_gap_m: spec.follow_gap_l * l,
-            follow_time_s: spec.follow_time_s,
             cross_track_m: 0.0,
             arrived: false,
         }
@@ -164,7 +181,7 @@ impl RouteFollower {
         let mut u = self.service_speed_m_s.min(t.speed_limit_m_s[segment]);
         let mut ahead = to_go_m;
         for k in segment + 1..t.segments() {
-            if ahead > self.slow_down_m {
+            if ahead > self.params.slow_down_m {
                 break;
             }
             u = u.min(t.speed_limit_m_s[k]);
@@ -175,19 +192,23 @@ impl RouteFollower {
 
     /// This step's rudder and revolutions orders, keeping distance to `ahead`.
     pub fn orders(&mut self, v: &mut Vessel, ahead: Option<Ahead>, dt: f64) {
-        let g = self
+        let p = &*self.params;
+        let g = p
             .los
             .guide(&self.track, self.segment, [v.state[0], v.state[1]]);
         self.segment = g.segment;
         self.cross_track_m = g.cross_track_m;
         self.arrived |= g.arrived;
-        self.heading.heading = g.course;
-        v.rudder_order = self
-            .heading
-            .rudder_order(v.state[2], v.state[5], v.ship.rudder.max);
+        let keeper = HeadingKeeper {
+            heading: g.course,
+            kp: p.kp,
+            kd_s: p.kd_s,
+            neutral: self.neutral,
+        };
+        v.rudder_order = keeper.rudder_order(v.state[2], v.state[5], v.ship.rudder.max);
         let mut u_d = self.desired_speed(g.segment, g.to_go_m);
         if let Some(a) = ahead {
-            let follow = a.speed_m_s + (a.gap_m - self.follow_gap_m) / self.follow_time_s;
+            let follow = a.speed_m_s + (a.gap_m - p.follow_gap_m) / p.follow_time_s;
             u_d = u_d.min(follow.max(0.0));
         }
         v.rps_order = self.speed.order(u_d, v.state[3], dt, v.ship.max_rps);

@@ -417,7 +417,7 @@ pub fn exceedances(v: &Vessel) -> Vec<ExceedanceRow> {
         .map(|(m, e)| ExceedanceRow {
             model: m.name(),
             inputs: e.inputs_text(),
-            steps: e.steps,
+            steps: u64::from(e.steps),
             time_s: e.time_s,
         })
         .collect()

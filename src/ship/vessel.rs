@@ -80,9 +80,9 @@ struct SenseMemo {
     teff: f64,
     kijima_out: kijima::Outside,
     surge_out: bool,
-    /// (model, inputs outside, how many) for each model outside its box.
-    outside: [(Model, [&'static str; 2], usize); 2],
-    outside_count: usize,
+    /// (model, inputs outside as validity input ids, how many) for each model outside its box.
+    outside: [(Model, [u8; 2], u8); 2],
+    outside_count: u8,
 }
 
 impl Default for SenseMemo {
@@ -94,7 +94,7 @@ impl Default for SenseMemo {
             teff: f64::NAN,
             kijima_out: kijima::Outside::default(),
             surge_out: false,
-            outside: [(Model::KijimaShallowWater, [""; 2], 0); 2],
+            outside: [(Model::KijimaShallowWater, [0; 2], 0); 2],
             outside_count: 0,
         }
     }
@@ -331,8 +331,8 @@ impl Vessel {
             }
         }
         let memo = &self.memo;
-        for (model, inputs, n) in &memo.outside[..memo.outside_count] {
-            self.validity.note(*model, &inputs[..*n], dt);
+        for (model, inputs, n) in &memo.outside[..memo.outside_count as usize] {
+            self.validity.note_ids(*model, &inputs[..*n as usize], dt);
         }
         let out = self.sensed.squat_outside;
         if !out.is_empty() {
@@ -368,16 +368,16 @@ impl Vessel {
         ];
         m.outside_count = 0;
         for (model, pairs) in checks {
-            let mut inputs = [""; 2];
+            let mut inputs = [0; 2];
             let mut n = 0;
             for (out, input) in pairs {
                 if out {
-                    inputs[n] = input;
+                    inputs[n] = crate::validity::input_id(input);
                     n += 1;
                 }
             }
             if n > 0 {
-                m.outside[m.outside_count] = (model, inputs, n);
+                m.outside[m.outside_count as usize] = (model, inputs, n as u8);
                 m.outside_count += 1;
             }
         }

@@ -16,7 +16,7 @@ use std::sync::Arc;
 use crate::error::InputError;
 use crate::fairway::{Bank, Fairway, Node, NodeKind, RawLeg, Traffic as LegTraffic};
 use crate::helm::los::Track;
-use crate::helm::route::{RouteFollower, RouteHelmSpec};
+use crate::helm::route::{RouteFollower, RouteHelmSpec, RouteParams};
 use crate::helm::{Helm, neutral_rudder};
 use crate::interaction::Models;
 use crate::ship::{Integrator, ModelOptions, Vessel, Water, library};
@@ -112,7 +112,7 @@ pub fn world(vessels: usize) -> Result<World, InputError> {
         .map_err(|e| InputError::new("generated network", "rudder", e, ""))?;
     template.rudder = neutral;
     template.rudder_order = neutral;
-    let spec = RouteHelmSpec::default();
+    let params = Arc::new(RouteParams::new(&RouteHelmSpec::default(), ship.lpp));
     let lane = 0.25 * CHANNEL_WIDTH_M;
     let mut vs = Vec::with_capacity(vessels);
     let mut helms = Vec::with_capacity(vessels);
@@ -140,7 +140,11 @@ pub fn world(vessels: usize) -> Result<World, InputError> {
             speed_limit_m_s: vec![f64::INFINITY],
         });
         helms.push(Helm::Route(RouteFollower::new(
-            track, &spec, &v, SPEED_M_S, neutral,
+            track,
+            params.clone(),
+            &v,
+            SPEED_M_S,
+            neutral,
         )));
         vs.push(v);
     }

@@ -27,7 +27,7 @@ use serde::Serialize;
 use crate::error::{Error, InputError};
 use crate::fairway::route::{self, Cost};
 use crate::helm::los::Track;
-use crate::helm::route::{RouteFollower, RouteHelmSpec};
+use crate::helm::route::{RouteFollower, RouteHelmSpec, RouteParams};
 use crate::helm::{Helm, neutral_rudder};
 use crate::ship::{ModelOptions, Ship, Vessel, Water};
 use crate::units::kn_to_ms;
@@ -123,6 +123,8 @@ pub struct Traffic {
     pub left_validity: ValidityTally,
     /// Vessel-steps so far.
     pub vessel_steps: u64,
+    /// The route helmsman's settings of each fleet entry.
+    params: Vec<Arc<RouteParams>>,
 }
 
 /// A route's lane as a track to follow, with each segment's speed limit (infinite where a
@@ -213,6 +215,11 @@ impl Traffic {
                 }
             })
             .collect();
+        let params = setup
+            .fleet
+            .iter()
+            .map(|e| Arc::new(RouteParams::new(&setup.helm, e.ship.lpp)))
+            .collect();
         Ok(Traffic {
             world,
             waiting: vec![VecDeque::new(); setup.streams.len()],
@@ -224,6 +231,7 @@ impl Traffic {
             arrival_of: Vec::new(),
             left_validity: ValidityTally::default(),
             vessel_steps: 0,
+            params,
         })
     }
 
@@ -346,7 +354,7 @@ impl Traffic {
         v.rudder_order = neutral;
         let helm = RouteFollower::new(
             track,
-            &self.setup.helm,
+            self.params[a.fleet].clone(),
             &v,
             entry.service_speed_m_s,
             neutral,

@@ -55,10 +55,12 @@ impl std::fmt::Debug for BroadPhase {
 }
 
 impl BroadPhase {
-    /// Heap memory held, bytes (the tree, its boxes and the pairs; the build workspace is
-    /// transient and not counted).
+    /// Heap memory held, bytes: the tree, its boxes and the pairs, and the workspace's copy of
+    /// the tree's nodes that refitting keeps (estimated as one wide node per leaf).
     pub fn heap_bytes(&self) -> usize {
         self.bvh.heap_memory_size()
+            + self.bvh.leaf_count() as usize
+                * std::mem::size_of::<parry2d_f64::partitioning::BvhNodeWide>()
             + self.boxes.capacity() * std::mem::size_of::<Aabb>()
             + self.pairs.capacity() * std::mem::size_of::<(usize, usize)>()
     }
