@@ -65,10 +65,14 @@ pub const SENSE_TOLERANCE_M: f64 = 1e-7;
 /// Below the 0.02 rad of [`sin_cos_near`]'s series, with room for the RK4 stages of a step.
 const HEADING_ANCHOR_RAD: f64 = 0.01;
 
-/// The squat is reused while the speed stays within this of its last evaluation, m/s. Squat
-/// goes as V^2 (or faster), so this moves it by about 2e-9 of itself, far below
-/// [`SENSE_TOLERANCE_M`] for any squat under 50 m.
-pub const SQUAT_SPEED_TOLERANCE_M_S: f64 = 1e-9;
+/// The squat is reused while the speed stays within this fraction of its value at the last
+/// evaluation. Squat goes as V^2 or faster, so this moves it by about 4e-5 of itself (0.04 mm
+/// for a 1 m squat), and by up to 1e-4 close to a formula's critical speed (Romisch's); the
+/// Kijima factors, which follow Teff, by at most about 1e-3 of themselves (the steepest, at
+/// H/T = 1.2, move about 10 per metre of draught).
+/// A choice, for speed: a vessel whose helmsman trims its revolutions every step would
+/// otherwise re-evaluate its squat and all its shallow-water factors every step.
+pub const SQUAT_SPEED_TOLERANCE: f64 = 2e-5;
 
 /// What `sense` remembers between steps: the last squat evaluation and its inputs, and the
 /// effective draught and box flags of the last factor evaluation.
@@ -158,6 +162,42 @@ mod tests {
             .slots();
         for (x, y) in a.iter().zip(b) {
             assert!((x - y).abs() <= 1e-6 * x.abs().max(1.0), "{x} {y}");
+        }
+    }
+
+    #[test]
+    fn squat_speed_tolerance_moves_no_squat_by_more_than_1e_4() {
+        for f in Formula::ALL {
+            for speed in [1.0, 3.0, 6.0] {
+                let at = |v: f64| {
+                    squat::evaluate(
+                        f,
+                        &squat::Input {
+                            speed_m_s: v,
+                            lpp_m: 120.0,
+                            beam_m: 26.0,
+                            draught_m: 8.7,
+                            block_coefficient: 0.7,
+                            volume_m3: 19_000.8,
+                            depth_m: 12.0,
+                            section: Section::Channel {
+                                area_m2: 400.0 * 12.0,
+                                top_width_m: 472.0,
+                            },
+                            other_ships_area_m2: 0.0,
+                        },
+                        ValidityPolicy::Clamp,
+                    )
+                    .0
+                    .max_m()
+                };
+                let (a, b) = (at(speed), at(speed * (1.0 + SQUAT_SPEED_TOLERANCE)));
+                assert!(
+                    (b - a).abs() <= 1e-4 * a.abs(),
+                    "{} {speed}: {a} {b}",
+                    f.name()
+                );
+            }
         }
     }
 
@@ -255,9 +295,9 @@ impl Vessel {
         let depth = water.depth;
         let memo = &mut self.memo;
         // The squat is re-evaluated when the water or the speed has changed (see
-        // SQUAT_SPEED_TOLERANCE_M_S); a vessel holding its speed in the same water reuses it.
+        // SQUAT_SPEED_TOLERANCE); a vessel holding its speed in the same water reuses it.
         let same = memo.squat_water == Some(water)
-            && (speed - memo.squat_speed).abs() <= SQUAT_SPEED_TOLERANCE_M_S;
+            && (speed - memo.squat_speed).abs() <= SQUAT_SPEED_TOLERANCE * memo.squat_speed;
         let (sq, sq_out) = if same {
             memo.squat
         } else {
