@@ -58,9 +58,17 @@ struct Corridor {
     /// The direction, rad from north.
     heading: f64,
     /// The bank pieces made from this corridor, as a range of `Geometry::own_pieces` (sorted
-    /// by where they lie along the corridor): the few beside a point are usually the nearest,
-    /// tried first so that the search prunes early.
+    /// by where they lie along the corridor).
     own: (u32, u32),
+    /// Half the longest of its own pieces' lengths, m (bounds how far along the corridor a
+    /// piece reaches from its middle).
+    own_half_m: f64,
+    /// The other corridors' bank pieces that may be within [`BANK_RANGE_M`] of a point inside
+    /// this corridor, as a range of `Geometry::foreign_pieces`.
+    foreign: (u32, u32),
+    /// The stretch of the centreline, m along it, where no other corridor reaches within this
+    /// one's radius: a point inside this corridor there is inside no other.
+    clean: (f64, f64),
 }
 
 impl Corridor {
@@ -110,6 +118,8 @@ pub struct BankSeen {
 /// What a vessel sees of the water at its position and heading.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WaterAt {
+    /// The corridor (centreline segment) the point was found in: a hint for the next query.
+    pub corridor: u32,
     pub depth_m: f64,
     /// The nearest leg, the distance along it, m, and the offset from its centreline (the
     /// neutral steering line), m, positive to the right of the leg's direction.
@@ -149,10 +159,16 @@ pub struct Geometry {
     /// Each corridor's own pieces: (along-corridor parameter of the piece's middle, piece),
     /// sorted by the parameter within each corridor's range.
     own_pieces: Vec<(f64, u32)>,
+    foreign_pieces: Vec<u32>,
 }
 
-/// Own pieces tried first on each side of a point's place along its corridor.
-const SEED_PIECES: usize = 3;
+/// The length of a bank piece, m.
+fn piece_length(b: &BankPiece) -> f64 {
+    match b.shape {
+        Shape::Segment { a, b } => dist(a, b),
+        Shape::Arc { r, sweep, .. } => r * sweep,
+    }
+}
 
 #[derive(Debug, Clone, Copy)]
 struct LegSection {
@@ -186,6 +202,10 @@ fn leg_section(l: &Leg) -> LegSection {
     }
 }
 
+fn r_max_of(corridors: &[Corridor]) -> f64 {
+    corridors.iter().map(|c| c.r).fold(0.0, f64::max)
+}
+
 impl Geometry {
     pub fn new(f: &Fairway) -> Geometry {
         let mut corridors: Vec<Corridor> = Vec::new();
@@ -202,6 +222,9 @@ impl Geometry {
                     station0: station,
                     heading: d[1].atan2(d[0]),
                     own: (0, 0),
+                    own_half_m: 0.0,
+                    foreign: (0, 0),
+                    clean: (0.0, 0.0),
                 });
                 station += len;
             }
@@ -306,7 +329,7 @@ impl Geometry {
             own.push((first, banks.len() as u32 - first));
         }
         let mut own_pieces = Vec::new();
-        for (c, (first, count)) in corridors.iter_mut().zip(own) {
+        for (c, &(first, count)) in corridors.iter_mut().zip(&own) {
             let start = own_pieces.len();
             for i in first..first + count {
                 let pl = banks[i as usize].polyline();
@@ -320,11 +343,54 @@ impl Geometry {
             }
             own_pieces[start..].sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
             c.own = (start as u32, count);
+            c.own_half_m = (first..first + count)
+                .map(|i| 0.5 * piece_length(&banks[i as usize]))
+                .fold(0.0, f64::max);
         }
         let bank_bvh = Bvh::from_iter(
             BvhBuildStrategy::default(),
             banks.iter().enumerate().map(|(i, p)| (i, p.aabb())),
         );
+        // For each corridor: the other corridors' pieces within reach of a point inside it,
+        // and the clean stretch of its centreline.
+        let mut foreign_pieces = Vec::new();
+        let clean: Vec<(f64, f64)> = corridors
+            .iter()
+            .enumerate()
+            .map(|(ci, c)| {
+                let b = [c.a[0] + c.len * c.d[0], c.a[1] + c.len * c.d[1]];
+                let mut keep = vec![(0.0, 1.0)];
+                for o in others(c.a, b, c.r + r_max_of(&corridors)) {
+                    if o as usize == ci {
+                        continue;
+                    }
+                    let oc = &corridors[o as usize];
+                    // A margin of a metre over the two radii keeps the stretch conservative.
+                    let reach = c.r + oc.r + 1.0;
+                    if let Some((t0, t1)) = inside_interval(c.a, b, reach, |q| oc.project(q).0) {
+                        keep = subtract(&keep, t0, t1);
+                    }
+                }
+                let (t0, t1) = keep
+                    .into_iter()
+                    .max_by(|x, y| (x.1 - x.0).total_cmp(&(y.1 - y.0)))
+                    .unwrap_or((0.0, 0.0));
+                (t0 * c.len, t1 * c.len)
+            })
+            .collect();
+        for ((ci, c), cl) in corridors.iter_mut().enumerate().zip(clean) {
+            let (first, count) = own[ci];
+            let start = foreign_pieces.len() as u32;
+            let reach = c.aabb(c.r + BANK_RANGE_M);
+            foreign_pieces.extend(
+                bank_bvh
+                    .intersect_aabb(&reach)
+                    .filter(|&i| i < first || i >= first + count),
+            );
+            foreign_pieces[start as usize..].sort_unstable();
+            c.foreign = (start, foreign_pieces.len() as u32 - start);
+            c.clean = cl;
+        }
         Geometry {
             max_half_width: corridors.iter().map(|c| c.r).fold(0.0, f64::max),
             corridors,
@@ -333,12 +399,20 @@ impl Geometry {
             bank_bvh,
             legs: f.legs.iter().map(leg_section).collect(),
             own_pieces,
+            foreign_pieces,
         }
     }
 
     /// What a vessel at `p` = [north, east], heading `psi`, sees; None off the fairway (no
     /// corridor within [`CORRIDOR_RANGE_M`]).
     pub fn sense(&self, p: [f64; 2], psi: f64) -> Option<WaterAt> {
+        self.sense_near(p, psi, None)
+    }
+
+    /// As [`Self::sense`], with the corridor the vessel was in at its last step as a hint.
+    /// The answer is the same with or without it; with it, a vessel inside the clean stretch
+    /// of the same corridor skips the search for its corridor.
+    pub fn sense_near(&self, p: [f64; 2], psi: f64, hint: Option<u32>) -> Option<WaterAt> {
         // Best-first, nearer child first, on squared distances (no square root per node).
         let box2 = |node: &parry2d_f64::partitioning::BvhNode| {
             let (lo, hi) = (node.mins(), node.maxs());
@@ -346,24 +420,35 @@ impl Geometry {
             let dy = (lo.y - p[1]).max(p[1] - hi.y).max(0.0);
             dx * dx + dy * dy
         };
-        // The corridor whose edge is farthest outside the point (deepest inside it): the cost
-        // d - r + r_max is at least the distance to the r-padded box, so the search stays exact.
+        let hinted = hint.and_then(|h| {
+            let c = self.corridors.get(h as usize)?;
+            let (d2, t, off) = c.project2(p);
+            (d2 <= c.r * c.r && t >= c.clean.0 && t <= c.clean.1).then(|| (h, (d2.sqrt(), t, off)))
+        });
+        // Otherwise the corridor whose edge is farthest outside the point (deepest inside
+        // it): the cost d - r + r_max is at least the distance to the r-padded box, so the
+        // search stays exact.
         let r_max = self.max_half_width;
-        let (ci, (_, (d, t, off))) = self.corridor_bvh.find_best(
-            CORRIDOR_RANGE_M + r_max,
-            |node, _| box2(node).sqrt(),
-            |i, _| {
-                let c = &self.corridors[i as usize];
-                let (d2, t, off) = c.project2(p);
-                let d = d2.sqrt();
-                Some((d - c.r + r_max, (d, t, off)))
-            },
-        )?;
+        let (ci, (d, t, off)) = match hinted {
+            Some(h) => h,
+            None => {
+                let (ci, (_, found)) = self.corridor_bvh.find_best(
+                    CORRIDOR_RANGE_M + r_max,
+                    |node, _| box2(node).sqrt(),
+                    |i, _| {
+                        let c = &self.corridors[i as usize];
+                        let (d2, t, off) = c.project2(p);
+                        let d = d2.sqrt();
+                        Some((d - c.r + r_max, (d, t, off)))
+                    },
+                )?;
+                (ci, found)
+            }
+        };
         let c = &self.corridors[ci as usize];
         let leg = &self.legs[c.leg];
         let (s, co) = psi.sin_cos();
-        // The nearest bank piece on each side, in one traversal: a node is pruned when its box
-        // is farther than the nearer-so-far of both sides (squared distances).
+        // The nearest bank piece on each side (squared distances).
         let mut best = [(BANK_RANGE_M * BANK_RANGE_M, u32::MAX); 2];
         let consider = |best: &mut [(f64, u32); 2], i: u32| {
             let q = self.banks[i as usize].closest(p);
@@ -375,21 +460,58 @@ impl Geometry {
                 best[side] = (d2, i);
             }
         };
-        let (first, count) = c.own;
-        let own = &self.own_pieces[first as usize..(first + count) as usize];
-        let k = own.partition_point(|(tm, _)| *tm < t);
-        for &(_, i) in &own[k.saturating_sub(SEED_PIECES)..(k + SEED_PIECES).min(own.len())] {
-            consider(&mut best, i);
+        let bound = |best: &[(f64, u32); 2]| best[0].0.max(best[1].0);
+        if d <= c.r {
+            // Inside the corridor: its own pieces outward from the point's place along it (a
+            // piece's distance is at least how far its middle is along the corridor, less half
+            // its length), then the other corridors' pieces within reach, each unless its box
+            // is farther than the worse side so far.
+            let (first, count) = c.own;
+            let own = &self.own_pieces[first as usize..(first + count) as usize];
+            let t_raw = (p[0] - c.a[0]) * c.d[0] + (p[1] - c.a[1]) * c.d[1];
+            let k = own.partition_point(|(tm, _)| *tm < t_raw);
+            let (mut lo, mut hi) = (k, k);
+            loop {
+                let gap = |j: usize| (own[j].0 - t_raw).abs() - c.own_half_m;
+                let next = match (lo > 0, hi < own.len()) {
+                    (false, false) => break,
+                    (true, false) => lo - 1,
+                    (false, true) => hi,
+                    (true, true) if gap(lo - 1) <= gap(hi) => lo - 1,
+                    _ => hi,
+                };
+                let g = gap(next).max(0.0);
+                if g * g >= bound(&best) {
+                    break;
+                }
+                consider(&mut best, own[next].1);
+                if next < k {
+                    lo -= 1;
+                } else {
+                    hi += 1;
+                }
+            }
+            let (ff, fc) = c.foreign;
+            for &i in &self.foreign_pieces[ff as usize..(ff + fc) as usize] {
+                let b = self.banks[i as usize].aabb();
+                let dx = (b.mins.x - p[0]).max(p[0] - b.maxs.x).max(0.0);
+                let dy = (b.mins.y - p[1]).max(p[1] - b.maxs.y).max(0.0);
+                if dx * dx + dy * dy < bound(&best) {
+                    consider(&mut best, i);
+                }
+            }
+        } else {
+            // Outside every corridor (off the fairway): the whole index, pruned by box.
+            self.bank_bvh.traverse(|node| {
+                if box2(node) >= bound(&best) {
+                    return TraversalAction::Prune;
+                }
+                if let Some(i) = node.leaf_data() {
+                    consider(&mut best, i);
+                }
+                TraversalAction::Continue
+            });
         }
-        self.bank_bvh.traverse(|node| {
-            if box2(node) >= best[0].0.max(best[1].0) {
-                return TraversalAction::Prune;
-            }
-            if let Some(i) = node.leaf_data() {
-                consider(&mut best, i);
-            }
-            TraversalAction::Continue
-        });
         let seen = |(d2, i): (f64, u32)| {
             (i != u32::MAX).then(|| BankSeen {
                 distance_to_toe_m: d2.sqrt(),
@@ -402,6 +524,7 @@ impl Geometry {
         let beyond_open = (off > leg.half_width && leg.right == Bank::Open)
             || (off < -leg.half_width && leg.left == Bank::Open);
         Some(WaterAt {
+            corridor: ci,
             depth_m: leg.depth,
             leg: c.leg,
             station_m: c.station0 + t,
@@ -423,3 +546,7 @@ fn node_at(f: &Fairway, leg: usize, p: [f64; 2]) -> Option<usize> {
         .into_iter()
         .find(|&n| dist(f.nodes[n].position, p) < 1e-9)
 }
+
+#[cfg(test)]
+#[path = "geometry_tests.rs"]
+mod tests;

@@ -100,6 +100,8 @@ pub struct Local {
     pub offset_m: f64,
     /// Whether the point is in navigable water (false: off the fairway).
     pub navigable: bool,
+    /// On a fairway, the corridor the point is in: a hint for the next query nearby.
+    pub corridor: Option<u32>,
 }
 
 impl Local {
@@ -124,6 +126,12 @@ impl Waterway {
     }
 
     pub fn sense(&self, north: f64, east: f64, psi: f64) -> Local {
+        self.sense_near(north, east, psi, None)
+    }
+
+    /// As [`Self::sense`], with the last answer's corridor as a hint (the same answer, sooner;
+    /// see [`crate::fairway::geometry::Geometry::sense_near`]).
+    pub fn sense_near(&self, north: f64, east: f64, psi: f64, hint: Option<u32>) -> Local {
         match self {
             Waterway::Open { depth_m } => Local {
                 depth_m: *depth_m,
@@ -131,8 +139,9 @@ impl Waterway {
                 banks: [None, None],
                 offset_m: 0.0,
                 navigable: true,
+                corridor: None,
             },
-            Waterway::Fairway(w) => match w.geometry.sense([north, east], psi) {
+            Waterway::Fairway(w) => match w.geometry.sense_near([north, east], psi, hint) {
                 Some(at) => {
                     let bank = |b: Option<crate::fairway::geometry::BankSeen>, side| {
                         b.map(|b| BankSeen {
@@ -150,6 +159,7 @@ impl Waterway {
                         ],
                         offset_m: at.offset_m,
                         navigable: at.navigable,
+                        corridor: Some(at.corridor),
                     }
                 }
                 // Farther than any leg: no water of the fairway at all.
@@ -159,6 +169,7 @@ impl Waterway {
                     banks: [None, None],
                     offset_m: f64::INFINITY,
                     navigable: false,
+                    corridor: None,
                 },
             },
             Waterway::Channel(c) => {
@@ -189,6 +200,7 @@ impl Waterway {
                     ],
                     offset_m: e,
                     navigable: e.abs() <= c.half_width_m,
+                    corridor: None,
                 }
             }
         }

@@ -315,7 +315,8 @@ impl World {
     pub fn sense(&mut self) {
         let water = &self.waterway;
         let work = |(v, f): (&Vessel, &mut Felt)| {
-            *f = Felt::empty(water.sense(v.state[0], v.state[1], v.state[2]));
+            let hint = f.local.corridor;
+            *f = Felt::empty(water.sense_near(v.state[0], v.state[1], v.state[2], hint));
         };
         if self.vessels.len() >= PARALLEL_MIN_VESSELS {
             self.vessels
