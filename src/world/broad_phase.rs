@@ -18,6 +18,10 @@ use parry2d_f64::bounding_volume::Aabb;
 use parry2d_f64::math::Vector;
 use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy, BvhWorkspace};
 
+/// Trees with at least this many leaves are refitted on rayon's threads (parry2d's
+/// `refit_parallel`: the same tree as the sequential refit).
+pub const PARALLEL_REFIT_MIN: usize = 4096;
+
 /// A hull's box is inflated by this many of its lengths on every side.
 pub const INTERACTION_RANGE_L: f64 = 2.0;
 
@@ -39,6 +43,8 @@ pub struct BroadPhase {
     bvh: Bvh,
     workspace: BvhWorkspace,
     boxes: Vec<Aabb>,
+    /// The pairs as found, packed (workspace).
+    packed: Vec<u64>,
     /// Candidate pairs (i, j), i < j, sorted.
     pub pairs: Vec<(usize, usize)>,
 }
@@ -63,6 +69,7 @@ impl BroadPhase {
                 * std::mem::size_of::<parry2d_f64::partitioning::BvhNodeWide>()
             + self.boxes.capacity() * std::mem::size_of::<Aabb>()
             + self.pairs.capacity() * std::mem::size_of::<(usize, usize)>()
+            + self.packed.capacity() * std::mem::size_of::<u64>()
     }
 
     /// Update with this step's boxes (one per vessel, in vessel order) and find the pairs.
@@ -84,17 +91,27 @@ impl BroadPhase {
             for (i, b) in self.boxes.iter().enumerate() {
                 self.bvh.insert_or_update_partially(*b, i as u32, 0.0);
             }
-            self.bvh.refit(&mut self.workspace);
+            if n >= PARALLEL_REFIT_MIN {
+                self.bvh.refit_parallel(&mut self.workspace);
+            } else {
+                self.bvh.refit(&mut self.workspace);
+            }
             self.bvh.optimize_incremental(&mut self.workspace);
         }
-        // The tree against itself: every overlapping pair of leaves once.
-        let pairs = &mut self.pairs;
+        // The tree against itself: every overlapping pair of leaves once, packed as
+        // (low << 32 | high) so that sorting compares one integer.
+        let packed = &mut self.packed;
+        packed.clear();
         self.bvh
             .traverse_bvtt_single_tree::<false>(&mut self.workspace, &mut |a, b| {
-                let (a, b) = (a as usize, b as usize);
-                pairs.push((a.min(b), a.max(b)));
+                packed.push((u64::from(a.min(b)) << 32) | u64::from(a.max(b)));
             });
-        self.pairs.sort_unstable();
+        packed.sort_unstable();
+        self.pairs.extend(
+            packed
+                .iter()
+                .map(|k| ((k >> 32) as usize, (k & 0xffff_ffff) as usize)),
+        );
     }
 }
 

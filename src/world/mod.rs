@@ -175,6 +175,8 @@ pub struct World {
     pub broad: BroadPhase,
     /// Each candidate pair's effect this step (workspace, in the pairs' order).
     pub pair_out: Vec<PairEffect>,
+    /// Per vessel or per pair flags of the events stage (workspace).
+    flags: Vec<u8>,
     pub pair_counts: PairCounts,
     /// Time every stage into `stage_times` (off by default: reading the clock six times a step
     /// costs about as much as a small stage).
@@ -213,6 +215,7 @@ impl World {
             hulls: Vec::with_capacity(n),
             broad: BroadPhase::default(),
             pair_out: Vec::new(),
+            flags: Vec::new(),
             pair_counts: PairCounts::default(),
             profile: false,
             stage_times: StageTimes::default(),
@@ -332,18 +335,9 @@ impl World {
     /// Every vessel's hull as the pair models see it, from its state and water now.
     fn refresh_hulls(&mut self) {
         let (vessels, felt) = (&self.vessels, &self.felt);
-        if vessels.len() >= PARALLEL_MIN_VESSELS {
-            vessels
-                .par_iter()
-                .zip(felt.par_iter())
-                .with_min_len(PARALLEL_CHUNK)
-                .map(|(v, f)| hull(v, f))
-                .collect_into_vec(&mut self.hulls);
-        } else {
-            self.hulls.clear();
-            self.hulls
-                .extend(vessels.iter().zip(felt).map(|(v, f)| hull(v, f)));
-        }
+        map_indexed(vessels.len(), &mut self.hulls, |i| {
+            hull(&vessels[i], &felt[i])
+        });
     }
 
     /// Stage 2: the broad phase's candidate pairs.
@@ -366,19 +360,11 @@ impl World {
     pub fn pairs(&mut self) {
         let (vessels, felt, hulls) = (&self.vessels, &self.felt, &self.hulls);
         let (models, policy) = (self.models, self.policy);
-        let eval =
-            |&(i, j): &(usize, usize)| pair_effect(vessels, felt, hulls, i, j, &models, policy);
-        if self.broad.pairs.len() >= PARALLEL_MIN_VESSELS {
-            self.broad
-                .pairs
-                .par_iter()
-                .with_min_len(PARALLEL_CHUNK)
-                .map(eval)
-                .collect_into_vec(&mut self.pair_out);
-        } else {
-            self.pair_out.clear();
-            self.pair_out.extend(self.broad.pairs.iter().map(eval));
-        }
+        let pairs = &self.broad.pairs;
+        map_indexed(pairs.len(), &mut self.pair_out, |k| {
+            let (i, j) = pairs[k];
+            pair_effect(vessels, felt, hulls, i, j, &models, policy)
+        });
         for (&(i, j), out) in self.broad.pairs.iter().zip(&self.pair_out) {
             self.felt[i].other_ships_area_m2 += out.area[0];
             self.felt[j].other_ships_area_m2 += out.area[1];
@@ -543,18 +529,24 @@ impl World {
         }
     }
 
-    /// Stage 6: grounding, bank contact, hull contact, near misses.
+    /// Stage 7: grounding, bank contact, hull contact, near misses. What holds is found in
+    /// parallel (per vessel, then per pair); the log is then written in the world's order.
     pub fn events(&mut self) {
         let (t, dt) = (self.time, self.dt);
+        let (vessels, felt) = (&self.vessels, &self.felt);
+        map_indexed(vessels.len(), &mut self.flags, |i| {
+            let (v, f) = (&vessels[i], &felt[i]);
+            // The side reaches a bank at the keel's depth: the toe, plus the slope's run from
+            // the bottom up to the keel. Off the fairway counts as on the bank.
+            u8::from(f.ukc_m <= 0.0)
+                | (u8::from(f.local.side_on_bank(v.ship.beam, v.sensed.teff)) << 1)
+        });
         for i in 0..self.vessels.len() {
             let v = &self.vessels[i];
-            let f = &self.felt[i];
-            let (id, p) = (self.ids[i], [v.state[0], v.state[1]]);
+            let (id, p, fl) = (self.ids[i], [v.state[0], v.state[1]], self.flags[i]);
             self.events
-                .set(i, id, EventKind::Grounding, f.ukc_m <= 0.0, t, dt, p);
-            // The side reaches a bank at the keel's depth: the toe, plus the slope's run from the
-            // bottom up to the keel. Off the fairway counts as on the bank.
-            let bank = f.local.side_on_bank(v.ship.beam, v.sensed.teff);
+                .set(i, id, EventKind::Grounding, fl & 1 != 0, t, dt, p);
+            let bank = fl & 2 != 0;
             self.events
                 .set(i, id, EventKind::BankContact, bank, t, dt, p);
             self.stranded[i] |= bank;
@@ -562,26 +554,50 @@ impl World {
         // Hull contact and domains, on the broad phase's pairs (both are well within range),
         // from the hulls where they are now.
         self.refresh_hulls();
-        let domain = self.models.domain;
+        let (hulls, pairs, domain) = (&self.hulls, &self.broad.pairs, self.models.domain);
+        map_indexed(pairs.len(), &mut self.flags, |k| {
+            let (i, j) = pairs[k];
+            let (a, b) = (&hulls[i], &hulls[j]);
+            u8::from(contact::touching(a, b))
+                | (u8::from(domain.violated(a, b) || domain.violated(b, a)) << 1)
+        });
         self.events.begin_pairs();
-        for k in 0..self.broad.pairs.len() {
+        for (k, &fl) in self.flags.iter().enumerate() {
+            if fl == 0 {
+                continue;
+            }
             let (i, j) = self.broad.pairs[k];
             let (a, b) = (&self.hulls[i], &self.hulls[j]);
             let ids = (self.ids[i], self.ids[j]);
             let mid = [0.5 * (a.x + b.x), 0.5 * (a.y + b.y)];
             let class = || ship_ship::colreg::classify(a, b);
-            if contact::touching(a, b) {
+            if fl & 1 != 0 {
                 self.events
                     .pair_holds(ids, EventKind::HullContact, t, dt, mid, class);
                 self.stranded[i] = true;
                 self.stranded[j] = true;
             }
-            if domain.violated(a, b) || domain.violated(b, a) {
+            if fl & 2 != 0 {
                 self.events
                     .pair_holds(ids, EventKind::NearMiss, t, dt, mid, class);
             }
         }
         self.events.end_pairs();
+    }
+}
+
+/// out[k] = f(k) for k in 0..n, on rayon's threads for n of [`PARALLEL_MIN_VESSELS`] or more
+/// (the same values either way), reusing `out`'s storage.
+fn map_indexed<O: Send>(n: usize, out: &mut Vec<O>, f: impl Fn(usize) -> O + Sync + Send) {
+    if n >= PARALLEL_MIN_VESSELS {
+        (0..n)
+            .into_par_iter()
+            .with_min_len(PARALLEL_CHUNK)
+            .map(f)
+            .collect_into_vec(out);
+    } else {
+        out.clear();
+        out.extend((0..n).map(f));
     }
 }
 
