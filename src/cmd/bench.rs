@@ -76,6 +76,7 @@ pub fn bench_cmd(cmd: BenchCmd) -> anyhow::Result<()> {
             "real_time_factor": a.steps as f64 * w.dt / wall,
             "stages_ns_per_vessel_step": stages.iter().map(|(k, v)| (k.to_string(), serde_json::json!(v))).collect::<serde_json::Map<_, _>>(),
             "stats": st,
+            "pair_steps": w.pair_counts,
         });
         println!("{}", serde_json::to_string_pretty(&v)?);
         return Ok(());
@@ -98,6 +99,15 @@ pub fn bench_cmd(cmd: BenchCmd) -> anyhow::Result<()> {
     println!(
         "{:.2} candidate pairs per vessel ({:.1} neighbours in range), {:.0} bytes of world per vessel",
         st.pairs_per_vessel, st.neighbours_per_vessel, st.bytes_per_vessel
+    );
+    let c = w.pair_counts;
+    let total = (c.encounter + c.overtaking + c.crossing + c.out_of_range).max(1) as f64;
+    println!(
+        "pairs: {:.0} % encounter, {:.0} % overtaking (Varyani forces), {:.0} % crossing, {:.0} % out of range",
+        100.0 * c.encounter as f64 / total,
+        100.0 * c.overtaking as f64 / total,
+        100.0 * c.crossing as f64 / total,
+        100.0 * c.out_of_range as f64 / total
     );
     Ok(())
 }

@@ -54,7 +54,7 @@ use rayon::prelude::*;
 /// smaller world is faster on one (the stages' results do not depend on it).
 pub const PARALLEL_MIN_VESSELS: usize = 64;
 /// Vessels per rayon task.
-pub const PARALLEL_CHUNK: usize = 16;
+pub const PARALLEL_CHUNK: usize = 64;
 pub use events::{Event, EventKind};
 
 /// What a vessel felt of its surroundings in the last step.
@@ -168,15 +168,23 @@ pub struct World {
     pub events: events::Log,
     /// Vessels stopped by a contact, on a bank or with another hull (not integrated).
     pub stranded: Vec<bool>,
-    /// Each vessel as the pair models see it, refreshed before the broad phase and before the
-    /// events (workspace).
+    /// Each vessel as the pair models see it, refreshed by the events stage (and before the
+    /// first broad phase, or after vessels enter or leave) (workspace).
     pub hulls: Vec<ship_ship::Hull>,
+    /// Whether `hulls` are where the vessels are (set by the events stage, cleared when
+    /// vessels enter or leave).
+    hulls_placed: bool,
     /// The candidate pairs of this step.
     pub broad: BroadPhase,
     /// Each candidate pair's effect this step (workspace, in the pairs' order).
     pub pair_out: Vec<PairEffect>,
     /// Per vessel or per pair flags of the events stage (workspace).
     flags: Vec<u8>,
+    /// Each vessel's pairs (indices into the pairs), vessel by vessel from
+    /// `incidence_start[k]`, and the fill cursor (workspace).
+    incidence: Vec<u32>,
+    incidence_start: Vec<u32>,
+    cursor: Vec<u32>,
     pub pair_counts: PairCounts,
     /// Time every stage into `stage_times` (off by default: reading the clock six times a step
     /// costs about as much as a small stage).
@@ -213,9 +221,13 @@ impl World {
             events: events::Log::new(n),
             stranded: vec![false; n],
             hulls: Vec::with_capacity(n),
+            hulls_placed: false,
             broad: BroadPhase::default(),
             pair_out: Vec::new(),
             flags: Vec::new(),
+            incidence: Vec::new(),
+            incidence_start: Vec::new(),
+            cursor: Vec::new(),
             pair_counts: PairCounts::default(),
             profile: false,
             stage_times: StageTimes::default(),
@@ -243,6 +255,7 @@ impl World {
         self.felt.push(Felt::empty(local));
         self.stranded.push(false);
         self.events.push_vessel();
+        self.hulls_placed = false;
         id
     }
 
@@ -258,6 +271,7 @@ impl World {
         retain(&mut self.felt, keep);
         retain(&mut self.stranded, keep);
         self.events.retain_vessels(keep);
+        self.hulls_placed = false;
     }
 
     /// The world's memory, bytes: its per-vessel arrays, each vessel's name, the broad phase
@@ -342,7 +356,19 @@ impl World {
 
     /// Stage 2: the broad phase's candidate pairs.
     pub fn broad_phase(&mut self) {
-        self.refresh_hulls();
+        if self.hulls_placed && self.hulls.len() == self.vessels.len() {
+            // The events stage left every hull where its vessel is; only the water has been
+            // sensed anew since (a vessel moved from outside the world gets a new hull).
+            for ((h, v), f) in self.hulls.iter_mut().zip(&self.vessels).zip(&self.felt) {
+                if h.x == v.state[0] && h.y == v.state[1] && h.psi == v.state[2] {
+                    h.depth = f.local.depth_m;
+                } else {
+                    *h = hull(v, f);
+                }
+            }
+        } else {
+            self.refresh_hulls();
+        }
         self.broad.update(self.hulls.iter().map(|h| {
             hull_box(
                 [h.x, h.y],
@@ -365,35 +391,46 @@ impl World {
             let (i, j) = pairs[k];
             pair_effect(vessels, felt, hulls, i, j, &models, policy)
         });
-        for (&(i, j), out) in self.broad.pairs.iter().zip(&self.pair_out) {
-            self.felt[i].other_ships_area_m2 += out.area[0];
-            self.felt[j].other_ships_area_m2 += out.area[1];
-            for (k, a) in [(i, out.ahead[0]), (j, out.ahead[1])] {
-                let f = &mut self.felt[k];
-                if let Some(a) = a
+        // Each vessel's pairs, in the pairs' order (a counting sort into `incidence`), so that
+        // every vessel sums its contributions in that fixed order, in parallel.
+        let n = self.vessels.len();
+        let start = &mut self.incidence_start;
+        start.clear();
+        start.resize(n + 1, 0);
+        for &(i, j) in pairs {
+            start[i + 1] += 1;
+            start[j + 1] += 1;
+        }
+        for k in 0..n {
+            start[k + 1] += start[k];
+        }
+        self.incidence.resize(2 * pairs.len(), 0);
+        self.cursor.clear();
+        self.cursor.extend_from_slice(&start[..n]);
+        for (k, &(i, j)) in pairs.iter().enumerate() {
+            for v in [i, j] {
+                self.incidence[self.cursor[v] as usize] = k as u32;
+                self.cursor[v] += 1;
+            }
+        }
+        let (start, incidence, out) = (&self.incidence_start, &self.incidence, &self.pair_out);
+        let dt = self.dt;
+        let work = |(k, (f, v)): (usize, (&mut Felt, &mut Vessel))| {
+            for &pk in &incidence[start[k] as usize..start[k + 1] as usize] {
+                let (i, _) = pairs[pk as usize];
+                let o = &out[pk as usize];
+                let side = usize::from(i != k);
+                f.other_ships_area_m2 += o.area[side];
+                if let Some(a) = o.ahead[side]
                     && f.ahead.is_none_or(|b| a.gap_m < b.gap_m)
                 {
                     f.ahead = Some(a);
                 }
-            }
-            let c = &mut self.pair_counts;
-            match (out.pair, out.kind) {
-                (Some(p), _) if p.kind == Kind::Overtaking => c.overtaking += 1,
-                (Some(_), _) => c.encounter += 1,
-                (None, Kind::Crossing) => c.crossing += 1,
-                (None, _) => c.out_of_range += 1,
-            }
-            let Some(p) = out.pair else { continue };
-            let model = match p.kind {
-                Kind::Overtaking => Model::VaryaniOvertaking,
-                _ => Model::VaryaniEncounter,
-            };
-            for (k, e) in [(i, p.a), (j, p.b)] {
-                let f = &mut self.felt[k];
+                let Some(p) = o.pair else { continue };
+                let e = if side == 0 { p.a } else { p.b };
                 f.ships[0] += e.y_n;
                 f.ships[1] += e.n_nm;
-                let nearer = f.pair.is_none_or(|(_, xi, _, _)| e.xi.abs() < xi.abs());
-                if nearer {
+                if f.pair.is_none_or(|(_, xi, _, _)| e.xi.abs() < xi.abs()) {
                     f.pair = Some((p.kind, e.xi, e.cy, e.cn));
                 }
                 let mut names = [""; 4];
@@ -404,9 +441,36 @@ impl World {
                         m += 1;
                     }
                 }
-                if m > 0 && self.dt > 0.0 {
-                    self.vessels[k].validity.note(model, &names[..m], self.dt);
+                if m > 0 && dt > 0.0 {
+                    let model = match p.kind {
+                        Kind::Overtaking => Model::VaryaniOvertaking,
+                        _ => Model::VaryaniEncounter,
+                    };
+                    v.validity.note(model, &names[..m], dt);
                 }
+            }
+        };
+        if n >= PARALLEL_MIN_VESSELS {
+            self.felt
+                .par_iter_mut()
+                .zip(self.vessels.par_iter_mut())
+                .enumerate()
+                .with_min_len(PARALLEL_CHUNK)
+                .for_each(work);
+        } else {
+            self.felt
+                .iter_mut()
+                .zip(self.vessels.iter_mut())
+                .enumerate()
+                .for_each(work);
+        }
+        let c = &mut self.pair_counts;
+        for o in &self.pair_out {
+            match (o.pair, o.kind) {
+                (Some(p), _) if p.kind == Kind::Overtaking => c.overtaking += 1,
+                (Some(_), _) => c.encounter += 1,
+                (None, Kind::Crossing) => c.crossing += 1,
+                (None, _) => c.out_of_range += 1,
             }
         }
     }
@@ -552,8 +616,9 @@ impl World {
             self.stranded[i] |= bank;
         }
         // Hull contact and domains, on the broad phase's pairs (both are well within range),
-        // from the hulls where they are now.
+        // from the hulls where they are now (the next step's broad phase starts from them).
         self.refresh_hulls();
+        self.hulls_placed = true;
         let (hulls, pairs, domain) = (&self.hulls, &self.broad.pairs, self.models.domain);
         map_indexed(pairs.len(), &mut self.flags, |k| {
             let (i, j) = pairs[k];
