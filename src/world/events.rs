@@ -51,12 +51,16 @@ pub struct Event {
     pub encounter: Option<Encounter>,
 }
 
+/// No ongoing event.
+const NONE: u32 = u32::MAX;
+
 /// The events so far, and which are going on.
 #[derive(Debug, Clone, Default)]
 pub struct Log {
     pub events: Vec<Event>,
-    /// Index into `events` of the ongoing event per vessel (in world order) and kind.
-    ongoing: Vec<[Option<usize>; 2]>,
+    /// Index into `events` of the ongoing event per vessel (in world order) and kind
+    /// ([`NONE`]: none).
+    ongoing: Vec<[u32; 2]>,
     /// Index into `events` of the ongoing event per (id, id, kind) of a pair.
     ongoing_pairs: HashMap<(usize, usize, EventKind), usize>,
     /// The pairs' events seen this step (workspace).
@@ -66,7 +70,7 @@ pub struct Log {
 impl Log {
     pub fn new(vessels: usize) -> Log {
         Log {
-            ongoing: vec![[None; 2]; vessels],
+            ongoing: vec![[NONE; 2]; vessels],
             ..Log::default()
         }
     }
@@ -78,9 +82,17 @@ impl Log {
         }
     }
 
+    /// Memory held for the ongoing events, bytes (the log itself is not counted).
+    pub fn ongoing_bytes(&self) -> usize {
+        self.ongoing.capacity() * std::mem::size_of::<[u32; 2]>()
+            + self.ongoing_pairs.capacity()
+                * std::mem::size_of::<((usize, usize, EventKind), usize)>()
+            + self.seen.capacity() * std::mem::size_of::<(usize, usize, EventKind)>()
+    }
+
     /// A vessel entered the world (at the end of the world order).
     pub fn push_vessel(&mut self) {
-        self.ongoing.push([None; 2]);
+        self.ongoing.push([NONE; 2]);
     }
 
     /// Vessels left: keep the ones marked, in order.
@@ -104,9 +116,8 @@ impl Log {
     ) {
         let slot = &mut self.ongoing[index][Self::slot(kind)];
         match (holds, *slot) {
-            (true, Some(k)) => self.events[k].duration_s += dt,
-            (true, None) => {
-                *slot = Some(self.events.len());
+            (true, NONE) => {
+                *slot = self.events.len() as u32;
                 self.events.push(Event {
                     kind,
                     vessel: id,
@@ -117,7 +128,8 @@ impl Log {
                     encounter: None,
                 });
             }
-            (false, _) => *slot = None,
+            (true, k) => self.events[k as usize].duration_s += dt,
+            (false, _) => *slot = NONE,
         }
     }
 

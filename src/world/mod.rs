@@ -274,8 +274,9 @@ impl World {
         self.hulls_placed = false;
     }
 
-    /// The world's memory, bytes: its per-vessel arrays, each vessel's name, the broad phase
-    /// and the pair workspace. Ship models and the waterway are shared (`Arc`), counted once
+    /// The world's memory, bytes: its per-vessel arrays, each vessel's name, the broad phase,
+    /// the pair and event workspaces and the ongoing events (not the event log, which grows
+    /// with the run). Ship models and the waterway are shared (`Arc`), counted once
     /// elsewhere; the helmsmen's tracks likewise.
     pub fn memory_bytes(&self) -> usize {
         use std::mem::size_of;
@@ -292,6 +293,11 @@ impl World {
             + self.ids.capacity() * size_of::<usize>()
             + self.broad.heap_bytes()
             + self.pair_out.capacity() * size_of::<PairEffect>()
+            + self.hulls.capacity() * size_of::<ship_ship::Hull>()
+            + self.flags.capacity()
+            + (self.incidence.capacity() + self.incidence_start.capacity() + self.cursor.capacity())
+                * size_of::<u32>()
+            + self.events.ongoing_bytes()
     }
 
     /// The world index of the vessel with id `id`, if it is in the world.
@@ -414,14 +420,15 @@ impl World {
             }
         }
         let (start, incidence, out) = (&self.incidence_start, &self.incidence, &self.pair_out);
-        let dt = self.dt;
+        let (dt, hulls) = (self.dt, &self.hulls);
         let work = |(k, (f, v)): (usize, (&mut Felt, &mut Vessel))| {
             for &pk in &incidence[start[k] as usize..start[k + 1] as usize] {
-                let (i, _) = pairs[pk as usize];
+                let (i, j) = pairs[pk as usize];
                 let o = &out[pk as usize];
                 let side = usize::from(i != k);
                 f.other_ships_area_m2 += o.area[side];
-                if let Some(a) = o.ahead[side]
+                let other = if side == 0 { j } else { i };
+                if let Some(a) = ahead_of(&hulls[k], &hulls[other])
                     && f.ahead.is_none_or(|b| a.gap_m < b.gap_m)
                 {
                     f.ahead = Some(a);
@@ -674,8 +681,6 @@ pub struct PairEffect {
     pub area: [f64; 2],
     /// The pair's class by its headings.
     pub kind: Kind,
-    /// [j as ahead of i, i as ahead of j].
-    pub ahead: [Option<Ahead>; 2],
     pub pair: Option<ship_ship::Pair>,
 }
 
@@ -708,7 +713,6 @@ fn pair_effect(
     PairEffect {
         area: [area(a, b, i), area(b, a, j)],
         kind: ship_ship::classify(a, b),
-        ahead: [ahead_of(a, b), ahead_of(b, a)],
         pair: match models.ship_ship {
             ShipShipModel::None => None,
             ShipShipModel::Varyani => ship_ship::varyani(a, b, &models.varyani, policy),
