@@ -297,3 +297,17 @@ fn the_bundled_harbour_hour_brings_every_vessel_in_that_has_the_time() {
         assert_eq!(e.kind, narrows::world::EventKind::NearMiss, "{e:?}");
     }
 }
+
+#[test]
+fn profiling_the_stages_changes_no_result() {
+    // Outside profiling the per-vessel stages run as one sweep; profiled, one by one.
+    let run = |profile: bool| {
+        let mut w = narrows::traffic::bench::world(300).unwrap();
+        w.profile = profile;
+        for _ in 0..200 {
+            w.step().unwrap();
+        }
+        w.vessels.iter().map(|v| v.state).collect::<Vec<_>>()
+    };
+    assert_eq!(run(false), run(true));
+}

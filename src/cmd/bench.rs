@@ -18,7 +18,8 @@ pub struct WorldArgs {
     /// Vessels in the world.
     #[arg(long, default_value_t = 1000)]
     vessels: usize,
-    /// Steps to time (after 20 warm-up steps), of 0.1 s each.
+    /// Steps to time (after 20 warm-up steps), of 0.1 s each; then half as many with the
+    /// stages timed one by one.
     #[arg(long, default_value_t = 200)]
     steps: u64,
     /// Print the result as JSON.
@@ -47,16 +48,23 @@ pub fn bench_cmd(cmd: BenchCmd) -> anyhow::Result<()> {
     for _ in 0..20 {
         w.step()?;
     }
-    w.profile = true;
-    w.stage_times = Default::default();
     let t = Instant::now();
     for _ in 0..a.steps {
         w.step()?;
     }
     let wall = t.elapsed().as_secs_f64();
     let vs = (a.vessels as u64 * a.steps) as f64;
+    // Then the stages one by one, timed (profiling runs the per-vessel stages as three
+    // sweeps instead of one, so it is a little slower than the run above).
+    w.profile = true;
+    w.stage_times = Default::default();
+    let profiled = a.steps.div_ceil(2);
+    for _ in 0..profiled {
+        w.step()?;
+    }
     let st = bench::stats(&w);
-    let per = |d: std::time::Duration| 1e9 * d.as_secs_f64() / vs;
+    let pvs = (a.vessels as u64 * profiled) as f64;
+    let per = |d: std::time::Duration| 1e9 * d.as_secs_f64() / pvs;
     let stages: Vec<(&str, f64)> = narrows::world::STAGES
         .iter()
         .zip(w.stage_times.by_stage)
@@ -92,7 +100,9 @@ pub fn bench_cmd(cmd: BenchCmd) -> anyhow::Result<()> {
         1e3 * wall / a.steps as f64,
         a.steps as f64 * w.dt / wall
     );
-    println!("per stage, ns per vessel-step (stage wall time; profiling adds a little):");
+    println!(
+        "per stage, ns per vessel-step ({profiled} more steps with the stages timed one by one):"
+    );
     for (k, v) in &stages {
         println!("  {k:<11} {v:>8.1}");
     }

@@ -1,17 +1,28 @@
 //! Many vessels in one waterway: the step pipeline (design.md, "One step of the world").
 //!
-//! [`World::step`] runs named stages over the vessels, each a function of its own:
+//! [`World::step`] runs named stages ([`STAGES`]) over flat per-vessel arrays:
 //! 1. [`World::sense`]: each vessel's local water (depth, banks, cross-section);
-//! 2. [`World::pairs`]: every pair in range: the ship-to-ship model for both ships, and the
-//!    blockage each adds to the other's cross-section (thesis section 3);
-//! 3. [`World::per_vessel`]: squat, Teff and the shallow-water factors (the vessel's own
+//! 2. [`World::broad_phase`]: the candidate pairs ([`broad_phase`]: hull boxes inflated by the
+//!    interaction range in a parry2d bounding-volume hierarchy);
+//! 3. [`World::pairs`]: every candidate pair once for both ships: the ship-to-ship model and
+//!    the blockage each adds to the other's cross-section (thesis section 3) ([`pairs`]);
+//! 4. [`World::per_vessel`]: squat, Teff and the shallow-water factors (the vessel's own
 //!    `sense`), and the bank force from each bank;
-//! 4. [`World::helm`]: each helmsman's orders;
-//! 5. [`World::integrate`]: hull, propeller, rudder and the interaction forces of this step held
-//!    constant through RK4;
-//! 6. [`World::events`]: grounding, bank contact, hull contact (hull outlines, [`contact`]) and
+//! 5. [`World::helm`]: each helmsman's orders;
+//! 6. [`World::integrate`]: hull, propeller, rudder and the interaction forces of this step
+//!    held constant through RK4;
+//! 7. [`World::events`]: grounding, bank contact, hull contact (hull outlines, [`contact`]) and
 //!    near misses (the other ship's midship in a ship's domain), each noted once when it
 //!    starts, with the time spent in it.
+//!
+//! Stages 4 to 6 read and write only their own vessel, so outside profiling they run as one
+//! sweep over the vessels ([`World::vessel_stages`]: each vessel's data is visited once per
+//! step instead of three times); with `profile` set they run one after the other, so that
+//! [`StageTimes`] can time each. The results are the same either way, and profiling never
+//! changes a result. Worlds of [`PARALLEL_MIN_VESSELS`] or more run every stage that can on
+//! rayon's threads, and every vessel sums its pair contributions in the pairs' sorted order,
+//! so results are byte-identical for any thread count. The world owns its workspaces (`felt`,
+//! `hulls`, the pair effects, the broad phase's tree), reused every step.
 //!
 //! Vessels enter ([`World::insert`]) and leave ([`World::retain`]) between steps; each keeps
 //! the id it was given, and the world keeps them in the order they entered, so the pairs'
@@ -23,28 +34,21 @@
 //! meaningless (the interaction regressions, far outside their boxes, can even diverge).
 //! Grounding on the bottom (UKC <= 0, usually from squat) is logged and the vessel sails on; a
 //! study counts it.
-//!
-//! The pair stage takes its candidates from the broad phase ([`broad_phase`]: hull boxes
-//! inflated by the interaction range in a parry2d bounding-volume hierarchy) and visits them in
-//! a fixed order (i < j), so every vessel sums its contributions in the same order on any
-//! machine. With `profile`
-//! set, [`StageTimes`] counts the wall time of each stage; it never changes a result. The world owns its workspace
-//! (`felt`, `hulls`), reused every step, so a step allocates nothing.
 
 pub mod broad_phase;
 pub mod contact;
 pub mod events;
+pub mod pairs;
+mod vessel_stages;
 
 use std::time::{Duration, Instant};
 
 use crate::error::Divergence;
 use crate::helm::Helm;
 use crate::interaction::Models;
-use crate::interaction::bank::{BankModel, norrbin};
-use crate::interaction::ship_ship::{self, Kind, ShipShipModel};
-use crate::interaction::squat::{Section, barrass};
-use crate::ship::{Integrator, Vessel, Water};
-use crate::validity::{Model, ValidityPolicy};
+use crate::interaction::ship_ship::{self, Kind};
+use crate::ship::{Integrator, Vessel};
+use crate::validity::ValidityPolicy;
 use crate::water::{Local, Waterway};
 
 use broad_phase::{BroadPhase, INTERACTION_RANGE_L, hull_box};
@@ -56,6 +60,7 @@ pub const PARALLEL_MIN_VESSELS: usize = 64;
 /// Vessels per rayon task.
 pub const PARALLEL_CHUNK: usize = 64;
 pub use events::{Event, EventKind};
+pub use pairs::{Ahead, PairEffect, ahead_of};
 
 /// What a vessel felt of its surroundings in the last step.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -73,32 +78,6 @@ pub struct Felt {
     pub ukc_m: f64,
     /// The nearest vessel ahead in this vessel's lane, among the pairs ([`ahead_of`]).
     pub ahead: Option<Ahead>,
-}
-
-/// A vessel ahead, as a helmsman keeping his distance sees it.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Ahead {
-    /// Stern to bow, m (negative: overlapping).
-    pub gap_m: f64,
-    /// Its speed along this vessel's heading, m/s.
-    pub speed_m_s: f64,
-}
-
-/// The vessel `other` as ahead of `own`: in front of its midship and in its lane (its
-/// midship within half the two beams plus a quarter of `own`'s beam of `own`'s centreline, so
-/// that a ship meeting in the other lane of even a narrow two-way leg is not in it). Its speed
-/// is its speed along `own`'s heading, never below zero: a ship stopped across the lane, or
-/// coming the other way in it, is an obstacle to stop for.
-pub fn ahead_of(own: &ship_ship::Hull, other: &ship_ship::Hull) -> Option<Ahead> {
-    let (s, c) = (own.sin_psi, own.cos_psi);
-    let (dx, dy) = (other.x - own.x, other.y - own.y);
-    let along = dx * c + dy * s;
-    let lateral = (-dx * s + dy * c).abs();
-    let lane = 0.5 * (own.beam + other.beam) + 0.25 * own.beam;
-    (along > 0.0 && lateral < lane).then_some(Ahead {
-        gap_m: along - 0.5 * (own.lpp + other.lpp),
-        speed_m_s: (other.speed * own.cos_between(other)).max(0.0),
-    })
 }
 
 impl Felt {
@@ -307,6 +286,15 @@ impl World {
 
     /// One step of the world: the stages of [`STAGES`], each timed when `profile` is set.
     pub fn step(&mut self) -> Result<(), Divergence> {
+        if !self.profile {
+            self.sense();
+            self.broad_phase();
+            self.pairs();
+            self.vessel_stages()?;
+            self.events();
+            self.stage_times.steps += 1;
+            return Ok(());
+        }
         let stages: [Stage; STAGES.len()] = [
             |w| w.sense(),
             World::broad_phase,
@@ -319,13 +307,9 @@ impl World {
             World::events,
         ];
         for (k, stage) in stages.iter().enumerate() {
-            if self.profile {
-                let t = Instant::now();
-                stage(self);
-                self.stage_times.by_stage[k] += t.elapsed();
-            } else {
-                stage(self);
-            }
+            let t = Instant::now();
+            stage(self);
+            self.stage_times.by_stage[k] += t.elapsed();
             if let Some(e) = self.diverged.take() {
                 return Err(e);
             }
@@ -384,220 +368,6 @@ impl World {
                 INTERACTION_RANGE_L * h.lpp,
             )
         }));
-    }
-
-    /// Stage 3: every candidate pair's blockage and ship-to-ship forces, evaluated in
-    /// parallel into the pair workspace, and summed into both vessels in the pairs' fixed
-    /// order.
-    pub fn pairs(&mut self) {
-        let (vessels, felt, hulls) = (&self.vessels, &self.felt, &self.hulls);
-        let (models, policy) = (self.models, self.policy);
-        let pairs = &self.broad.pairs;
-        map_indexed(pairs.len(), &mut self.pair_out, |k| {
-            let (i, j) = pairs[k];
-            pair_effect(vessels, felt, hulls, i, j, &models, policy)
-        });
-        // Each vessel's pairs, in the pairs' order (a counting sort into `incidence`), so that
-        // every vessel sums its contributions in that fixed order, in parallel.
-        let n = self.vessels.len();
-        let start = &mut self.incidence_start;
-        start.clear();
-        start.resize(n + 1, 0);
-        for &(i, j) in pairs {
-            start[i + 1] += 1;
-            start[j + 1] += 1;
-        }
-        for k in 0..n {
-            start[k + 1] += start[k];
-        }
-        self.incidence.resize(2 * pairs.len(), 0);
-        self.cursor.clear();
-        self.cursor.extend_from_slice(&start[..n]);
-        for (k, &(i, j)) in pairs.iter().enumerate() {
-            for v in [i, j] {
-                self.incidence[self.cursor[v] as usize] = k as u32;
-                self.cursor[v] += 1;
-            }
-        }
-        let (start, incidence, out) = (&self.incidence_start, &self.incidence, &self.pair_out);
-        let (dt, hulls) = (self.dt, &self.hulls);
-        let work = |(k, (f, v)): (usize, (&mut Felt, &mut Vessel))| {
-            for &pk in &incidence[start[k] as usize..start[k + 1] as usize] {
-                let (i, j) = pairs[pk as usize];
-                let o = &out[pk as usize];
-                let side = usize::from(i != k);
-                f.other_ships_area_m2 += o.area[side];
-                let other = if side == 0 { j } else { i };
-                if let Some(a) = ahead_of(&hulls[k], &hulls[other])
-                    && f.ahead.is_none_or(|b| a.gap_m < b.gap_m)
-                {
-                    f.ahead = Some(a);
-                }
-                let Some(p) = o.pair else { continue };
-                let e = if side == 0 { p.a } else { p.b };
-                f.ships[0] += e.y_n;
-                f.ships[1] += e.n_nm;
-                if f.pair.is_none_or(|(_, xi, _, _)| e.xi.abs() < xi.abs()) {
-                    f.pair = Some((p.kind, e.xi, e.cy, e.cn));
-                }
-                let mut names = [""; 4];
-                let mut m = 0;
-                for (out, name) in e.outside.iter().zip(ship_ship::varyani::RATIO_NAMES) {
-                    if *out {
-                        names[m] = name;
-                        m += 1;
-                    }
-                }
-                if m > 0 && dt > 0.0 {
-                    let model = match p.kind {
-                        Kind::Overtaking => Model::VaryaniOvertaking,
-                        _ => Model::VaryaniEncounter,
-                    };
-                    v.validity.note(model, &names[..m], dt);
-                }
-            }
-        };
-        if n >= PARALLEL_MIN_VESSELS {
-            self.felt
-                .par_iter_mut()
-                .zip(self.vessels.par_iter_mut())
-                .enumerate()
-                .with_min_len(PARALLEL_CHUNK)
-                .for_each(work);
-        } else {
-            self.felt
-                .iter_mut()
-                .zip(self.vessels.iter_mut())
-                .enumerate()
-                .for_each(work);
-        }
-        let c = &mut self.pair_counts;
-        for o in &self.pair_out {
-            match (o.pair, o.kind) {
-                (Some(p), _) if p.kind == Kind::Overtaking => c.overtaking += 1,
-                (Some(_), _) => c.encounter += 1,
-                (None, Kind::Crossing) => c.crossing += 1,
-                (None, _) => c.out_of_range += 1,
-            }
-        }
-    }
-
-    /// Stage 3: each vessel's squat and hull factors, then the bank force. `dt` is the time
-    /// counted outside validity boxes (0 while setting up).
-    pub fn per_vessel(&mut self, dt: f64) {
-        let (models, policy) = (self.models, self.policy);
-        let work = |((v, f), stranded): ((&mut Vessel, &mut Felt), &bool)| {
-            v.set_water(Water {
-                depth: f.local.depth_m,
-                section: f.local.section,
-                other_ships_area_m2: f.other_ships_area_m2,
-            });
-            v.sense(dt);
-            f.ukc_m = under_keel_clearance(v);
-            if models.bank == BankModel::Norrbin && !*stranded {
-                let banks = f.local.banks;
-                let s = &v.ship;
-                let speed = v.speed();
-                let mut outside = false;
-                for b in banks.into_iter().flatten() {
-                    let o = norrbin::force(
-                        &norrbin::Input {
-                            speed_m_s: speed,
-                            lpp_m: s.lpp,
-                            beam_m: s.beam,
-                            draught_m: s.draught,
-                            volume_m3: s.displacement,
-                            depth_m: f.local.depth_m,
-                            distance_to_toe_m: b.distance_to_toe_m,
-                            slope: b.slope,
-                            side: b.side,
-                        },
-                        models.sloped_bank_factors,
-                        policy,
-                    );
-                    f.bank[0] += o.y_n;
-                    f.bank[1] += o.n_nm;
-                    outside |= o.outside;
-                }
-                if outside && dt > 0.0 {
-                    v.validity.note(Model::NorrbinBank, &["eta0"], dt);
-                }
-            }
-            v.external = [0.0, f.bank[0] + f.ships[0], f.bank[1] + f.ships[1]];
-        };
-        if self.vessels.len() >= PARALLEL_MIN_VESSELS {
-            self.vessels
-                .par_iter_mut()
-                .zip(self.felt.par_iter_mut())
-                .zip(self.stranded.par_iter())
-                .with_min_len(PARALLEL_CHUNK)
-                .for_each(work);
-        } else {
-            self.vessels
-                .iter_mut()
-                .zip(self.felt.iter_mut())
-                .zip(&self.stranded)
-                .for_each(work);
-        }
-    }
-
-    /// Stage 4: the helmsmen's orders.
-    pub fn helm(&mut self) {
-        let dt = self.dt;
-        let work = |((h, v), f): ((&mut Helm, &mut Vessel), &Felt)| h.orders(v, f, dt);
-        if self.vessels.len() >= PARALLEL_MIN_VESSELS {
-            self.helms
-                .par_iter_mut()
-                .zip(self.vessels.par_iter_mut())
-                .zip(self.felt.par_iter())
-                .with_min_len(PARALLEL_CHUNK)
-                .for_each(work);
-        } else {
-            self.helms
-                .iter_mut()
-                .zip(self.vessels.iter_mut())
-                .zip(&self.felt)
-                .for_each(work);
-        }
-    }
-
-    /// Stage 5: actuators and RK4 for every vessel, interaction forces held.
-    pub fn integrate(&mut self) -> Result<(), Divergence> {
-        let (dt, integrator) = (self.dt, self.integrator);
-        let work = |(v, stranded): (&mut Vessel, &bool)| {
-            if *stranded {
-                v.state[3..].fill(0.0);
-                v.time += dt;
-                Ok(())
-            } else {
-                v.advance(dt, integrator)
-            }
-        };
-        // Every vessel steps; the first divergence by vessel order is reported, whatever the
-        // threads did first.
-        let first = if self.vessels.len() >= PARALLEL_MIN_VESSELS {
-            self.vessels
-                .par_iter_mut()
-                .zip(self.stranded.par_iter())
-                .with_min_len(PARALLEL_CHUNK)
-                .map(work)
-                .enumerate()
-                .filter_map(|(i, r)| r.err().map(|e| (i, e)))
-                .min_by_key(|(i, _)| *i)
-        } else {
-            self.vessels
-                .iter_mut()
-                .zip(&self.stranded)
-                .map(work)
-                .enumerate()
-                .filter_map(|(i, r)| r.err().map(|e| (i, e)))
-                .min_by_key(|(i, _)| *i)
-        };
-        self.time += dt;
-        match first {
-            Some((_, e)) => Err(e),
-            None => Ok(()),
-        }
     }
 
     /// Stage 7: grounding, bank contact, hull contact, near misses. What holds is found in
@@ -670,53 +440,6 @@ fn map_indexed<O: Send>(n: usize, out: &mut Vec<O>, f: impl Fn(usize) -> O + Syn
     } else {
         out.clear();
         out.extend((0..n).map(f));
-    }
-}
-
-/// What one pair does to its two vessels: the section each adds to the other's blockage, and
-/// the ship-to-ship forces.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PairEffect {
-    /// Section area added to [vessel i, vessel j]'s cross-section, m^2.
-    pub area: [f64; 2],
-    /// The pair's class by its headings.
-    pub kind: Kind,
-    pub pair: Option<ship_ship::Pair>,
-}
-
-/// Evaluate pair (i, j) from the vessels' states and this step's water (read only).
-#[allow(clippy::too_many_arguments)]
-fn pair_effect(
-    vessels: &[Vessel],
-    felt: &[Felt],
-    hulls: &[ship_ship::Hull],
-    i: usize,
-    j: usize,
-    models: &Models,
-    policy: ValidityPolicy,
-) -> PairEffect {
-    let (a, b) = (&hulls[i], &hulls[j]);
-    // Blockage: the other ship's section, weighed by how much of it is alongside and, in open
-    // water, by how much of its beam lies within Barrass's width of influence (so that it fades
-    // in smoothly); in a channel it blocks the same cross-section.
-    let area = |own: &ship_ship::Hull, other: &ship_ship::Hull, k: usize| {
-        let lateral_share = match felt[k].local.section {
-            Section::Channel { .. } => 1.0,
-            Section::Open => {
-                let fb = barrass::width_of_influence_m(vessels[k].ship.block_coefficient, own.beam);
-                let sp = ship_ship::lateral(own, other).abs();
-                ((0.5 * fb + 0.5 * other.beam - sp) / other.beam).clamp(0.0, 1.0)
-            }
-        };
-        lateral_share * ship_ship::alongside_fraction(own, other) * other.beam * other.draught
-    };
-    PairEffect {
-        area: [area(a, b, i), area(b, a, j)],
-        kind: ship_ship::classify(a, b),
-        pair: match models.ship_ship {
-            ShipShipModel::None => None,
-            ShipShipModel::Varyani => ship_ship::varyani(a, b, &models.varyani, policy),
-        },
     }
 }
 

@@ -1,0 +1,185 @@
+//! The pair stage (design.md step 3): every candidate pair of the broad phase evaluated once
+//! for both ships (blockage, Varyani's forces), in parallel into the pair workspace; then each
+//! vessel sums its own pairs' contributions, in the pairs' fixed order, in parallel.
+
+use rayon::prelude::*;
+
+use super::{Felt, World, map_indexed};
+use crate::interaction::Models;
+use crate::interaction::ship_ship::{self, Kind, ShipShipModel};
+use crate::interaction::squat::{Section, barrass};
+use crate::ship::Vessel;
+use crate::validity::{Model, ValidityPolicy};
+
+use super::{PARALLEL_CHUNK, PARALLEL_MIN_VESSELS};
+
+/// A vessel ahead, as a helmsman keeping his distance sees it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ahead {
+    /// Stern to bow, m (negative: overlapping).
+    pub gap_m: f64,
+    /// Its speed along this vessel's heading, m/s.
+    pub speed_m_s: f64,
+}
+
+/// The vessel `other` as ahead of `own`: in front of its midship and in its lane (its
+/// midship within half the two beams plus a quarter of `own`'s beam of `own`'s centreline, so
+/// that a ship meeting in the other lane of even a narrow two-way leg is not in it). Its speed
+/// is its speed along `own`'s heading, never below zero: a ship stopped across the lane, or
+/// coming the other way in it, is an obstacle to stop for.
+pub fn ahead_of(own: &ship_ship::Hull, other: &ship_ship::Hull) -> Option<Ahead> {
+    let (s, c) = (own.sin_psi, own.cos_psi);
+    let (dx, dy) = (other.x - own.x, other.y - own.y);
+    let along = dx * c + dy * s;
+    let lateral = (-dx * s + dy * c).abs();
+    let lane = 0.5 * (own.beam + other.beam) + 0.25 * own.beam;
+    (along > 0.0 && lateral < lane).then_some(Ahead {
+        gap_m: along - 0.5 * (own.lpp + other.lpp),
+        speed_m_s: (other.speed * own.cos_between(other)).max(0.0),
+    })
+}
+
+/// What one pair does to its two vessels: the section each adds to the other's blockage, and
+/// the ship-to-ship forces.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PairEffect {
+    /// Section area added to [vessel i, vessel j]'s cross-section, m^2.
+    pub area: [f64; 2],
+    /// The pair's class by its headings.
+    pub kind: Kind,
+    pub pair: Option<ship_ship::Pair>,
+}
+
+impl World {
+    /// Stage 3: every candidate pair's blockage and ship-to-ship forces, evaluated in
+    /// parallel into the pair workspace, and summed into both vessels in the pairs' fixed
+    /// order.
+    pub fn pairs(&mut self) {
+        let (vessels, felt, hulls) = (&self.vessels, &self.felt, &self.hulls);
+        let (models, policy) = (self.models, self.policy);
+        let pairs = &self.broad.pairs;
+        map_indexed(pairs.len(), &mut self.pair_out, |k| {
+            let (i, j) = pairs[k];
+            pair_effect(vessels, felt, hulls, i, j, &models, policy)
+        });
+        // Each vessel's pairs, in the pairs' order (a counting sort into `incidence`), so that
+        // every vessel sums its contributions in that fixed order, in parallel.
+        let n = self.vessels.len();
+        let start = &mut self.incidence_start;
+        start.clear();
+        start.resize(n + 1, 0);
+        for &(i, j) in pairs {
+            start[i + 1] += 1;
+            start[j + 1] += 1;
+        }
+        for k in 0..n {
+            start[k + 1] += start[k];
+        }
+        self.incidence.resize(2 * pairs.len(), 0);
+        self.cursor.clear();
+        self.cursor.extend_from_slice(&start[..n]);
+        for (k, &(i, j)) in pairs.iter().enumerate() {
+            for v in [i, j] {
+                self.incidence[self.cursor[v] as usize] = k as u32;
+                self.cursor[v] += 1;
+            }
+        }
+        let (start, incidence, out) = (&self.incidence_start, &self.incidence, &self.pair_out);
+        let (dt, hulls) = (self.dt, &self.hulls);
+        let work = |(k, (f, v)): (usize, (&mut Felt, &mut Vessel))| {
+            for &pk in &incidence[start[k] as usize..start[k + 1] as usize] {
+                let (i, j) = pairs[pk as usize];
+                let o = &out[pk as usize];
+                let side = usize::from(i != k);
+                f.other_ships_area_m2 += o.area[side];
+                let other = if side == 0 { j } else { i };
+                if let Some(a) = ahead_of(&hulls[k], &hulls[other])
+                    && f.ahead.is_none_or(|b| a.gap_m < b.gap_m)
+                {
+                    f.ahead = Some(a);
+                }
+                let Some(p) = o.pair else { continue };
+                let e = if side == 0 { p.a } else { p.b };
+                f.ships[0] += e.y_n;
+                f.ships[1] += e.n_nm;
+                if f.pair.is_none_or(|(_, xi, _, _)| e.xi.abs() < xi.abs()) {
+                    f.pair = Some((p.kind, e.xi, e.cy, e.cn));
+                }
+                let mut names = [""; 4];
+                let mut m = 0;
+                for (out, name) in e.outside.iter().zip(ship_ship::varyani::RATIO_NAMES) {
+                    if *out {
+                        names[m] = name;
+                        m += 1;
+                    }
+                }
+                if m > 0 && dt > 0.0 {
+                    let model = match p.kind {
+                        Kind::Overtaking => Model::VaryaniOvertaking,
+                        _ => Model::VaryaniEncounter,
+                    };
+                    v.validity.note(model, &names[..m], dt);
+                }
+            }
+        };
+        if n >= PARALLEL_MIN_VESSELS {
+            self.felt
+                .par_iter_mut()
+                .zip(self.vessels.par_iter_mut())
+                .enumerate()
+                .with_min_len(PARALLEL_CHUNK)
+                .for_each(work);
+        } else {
+            self.felt
+                .iter_mut()
+                .zip(self.vessels.iter_mut())
+                .enumerate()
+                .for_each(work);
+        }
+        let c = &mut self.pair_counts;
+        for o in &self.pair_out {
+            match (o.pair, o.kind) {
+                (Some(p), _) if p.kind == Kind::Overtaking => c.overtaking += 1,
+                (Some(_), _) => c.encounter += 1,
+                (None, Kind::Crossing) => c.crossing += 1,
+                (None, _) => c.out_of_range += 1,
+            }
+        }
+    }
+}
+
+/// Evaluate pair (i, j) from the vessels' states and this step's water (read only).
+#[allow(clippy::too_many_arguments)]
+fn pair_effect(
+    vessels: &[Vessel],
+    felt: &[Felt],
+    hulls: &[ship_ship::Hull],
+    i: usize,
+    j: usize,
+    models: &Models,
+    policy: ValidityPolicy,
+) -> PairEffect {
+    let (a, b) = (&hulls[i], &hulls[j]);
+    // Blockage: the other ship's section, weighed by how much of it is alongside and, in open
+    // water, by how much of its beam lies within Barrass's width of influence (so that it fades
+    // in smoothly); in a channel it blocks the same cross-section.
+    let area = |own: &ship_ship::Hull, other: &ship_ship::Hull, k: usize| {
+        let lateral_share = match felt[k].local.section {
+            Section::Channel { .. } => 1.0,
+            Section::Open => {
+                let fb = barrass::width_of_influence_m(vessels[k].ship.block_coefficient, own.beam);
+                let sp = ship_ship::lateral(own, other).abs();
+                ((0.5 * fb + 0.5 * other.beam - sp) / other.beam).clamp(0.0, 1.0)
+            }
+        };
+        lateral_share * ship_ship::alongside_fraction(own, other) * other.beam * other.draught
+    };
+    PairEffect {
+        area: [area(a, b, i), area(b, a, j)],
+        kind: ship_ship::classify(a, b),
+        pair: match models.ship_ship {
+            ShipShipModel::None => None,
+            ShipShipModel::Varyani => ship_ship::varyani(a, b, &models.varyani, policy),
+        },
+    }
+}

@@ -1,0 +1,203 @@
+//! The per-vessel stages (design.md steps 4-6): squat, shallow-water factors and bank force;
+//! the helmsman's orders; actuators and RK4. Each reads and writes only its own vessel, so
+//! each runs on rayon's threads over the vessels, and outside profiling the three run as one
+//! sweep ([`World::vessel_stages`]), each vessel going through all three in turn.
+
+use rayon::prelude::*;
+
+use super::{Felt, World, under_keel_clearance};
+use crate::error::Divergence;
+use crate::helm::Helm;
+use crate::interaction::Models;
+use crate::interaction::bank::{BankModel, norrbin};
+use crate::ship::{Integrator, Vessel, Water};
+use crate::validity::{Model, ValidityPolicy};
+
+use super::{PARALLEL_CHUNK, PARALLEL_MIN_VESSELS};
+
+/// What the per-vessel stages need of the world.
+#[derive(Clone, Copy)]
+struct Setting {
+    models: Models,
+    policy: ValidityPolicy,
+    integrator: Integrator,
+}
+
+/// Stage 4 for one vessel: its squat and hull factors, then the bank force. `dt` is the time
+/// counted outside validity boxes (0 while setting up).
+fn forces(v: &mut Vessel, f: &mut Felt, stranded: bool, s: Setting, dt: f64) {
+    v.set_water(Water {
+        depth: f.local.depth_m,
+        section: f.local.section,
+        other_ships_area_m2: f.other_ships_area_m2,
+    });
+    v.sense(dt);
+    f.ukc_m = under_keel_clearance(v);
+    if s.models.bank == BankModel::Norrbin && !stranded {
+        let ship = &v.ship;
+        let speed = v.speed();
+        let mut outside = false;
+        for b in f.local.banks.into_iter().flatten() {
+            let o = norrbin::force(
+                &norrbin::Input {
+                    speed_m_s: speed,
+                    lpp_m: ship.lpp,
+                    beam_m: ship.beam,
+                    draught_m: ship.draught,
+                    volume_m3: ship.displacement,
+                    depth_m: f.local.depth_m,
+                    distance_to_toe_m: b.distance_to_toe_m,
+                    slope: b.slope,
+                    side: b.side,
+                },
+                s.models.sloped_bank_factors,
+                s.policy,
+            );
+            f.bank[0] += o.y_n;
+            f.bank[1] += o.n_nm;
+            outside |= o.outside;
+        }
+        if outside && dt > 0.0 {
+            v.validity.note(Model::NorrbinBank, &["eta0"], dt);
+        }
+    }
+    v.external = [0.0, f.bank[0] + f.ships[0], f.bank[1] + f.ships[1]];
+}
+
+/// Stage 6 for one vessel: actuators and RK4, interaction forces held; a stranded vessel
+/// stays where it is.
+fn advance(v: &mut Vessel, stranded: bool, s: Setting, dt: f64) -> Result<(), Divergence> {
+    if stranded {
+        v.state[3..].fill(0.0);
+        v.time += dt;
+        Ok(())
+    } else {
+        v.advance(dt, s.integrator)
+    }
+}
+
+/// The first error by vessel order, whatever order the threads found them in.
+fn first_error(
+    results: impl Iterator<Item = (usize, Result<(), Divergence>)>,
+) -> Option<Divergence> {
+    results
+        .filter_map(|(i, r)| r.err().map(|e| (i, e)))
+        .min_by_key(|(i, _)| *i)
+        .map(|(_, e)| e)
+}
+
+impl World {
+    fn setting(&self) -> Setting {
+        Setting {
+            models: self.models,
+            policy: self.policy,
+            integrator: self.integrator,
+        }
+    }
+
+    /// Stage 4: each vessel's squat and hull factors, then the bank force. `dt` is the time
+    /// counted outside validity boxes (0 while setting up).
+    pub fn per_vessel(&mut self, dt: f64) {
+        let s = self.setting();
+        let work = |((v, f), st): ((&mut Vessel, &mut Felt), &bool)| forces(v, f, *st, s, dt);
+        if self.vessels.len() >= PARALLEL_MIN_VESSELS {
+            self.vessels
+                .par_iter_mut()
+                .zip(self.felt.par_iter_mut())
+                .zip(self.stranded.par_iter())
+                .with_min_len(PARALLEL_CHUNK)
+                .for_each(work);
+        } else {
+            self.vessels
+                .iter_mut()
+                .zip(self.felt.iter_mut())
+                .zip(&self.stranded)
+                .for_each(work);
+        }
+    }
+
+    /// Stage 5: the helmsmen's orders.
+    pub fn helm(&mut self) {
+        let dt = self.dt;
+        let work = |((h, v), f): ((&mut Helm, &mut Vessel), &Felt)| h.orders(v, f, dt);
+        if self.vessels.len() >= PARALLEL_MIN_VESSELS {
+            self.helms
+                .par_iter_mut()
+                .zip(self.vessels.par_iter_mut())
+                .zip(self.felt.par_iter())
+                .with_min_len(PARALLEL_CHUNK)
+                .for_each(work);
+        } else {
+            self.helms
+                .iter_mut()
+                .zip(self.vessels.iter_mut())
+                .zip(&self.felt)
+                .for_each(work);
+        }
+    }
+
+    /// Stage 6: actuators and RK4 for every vessel, interaction forces held. Every vessel
+    /// steps; the first divergence by vessel order is reported.
+    pub fn integrate(&mut self) -> Result<(), Divergence> {
+        let (s, dt) = (self.setting(), self.dt);
+        let work = |(v, st): (&mut Vessel, &bool)| advance(v, *st, s, dt);
+        let first = if self.vessels.len() >= PARALLEL_MIN_VESSELS {
+            self.vessels
+                .par_iter_mut()
+                .zip(self.stranded.par_iter())
+                .with_min_len(PARALLEL_CHUNK)
+                .map(work)
+                .enumerate()
+                .filter_map(|(i, r)| r.err().map(|e| (i, e)))
+                .min_by_key(|(i, _)| *i)
+                .map(|(_, e)| e)
+        } else {
+            first_error(
+                self.vessels
+                    .iter_mut()
+                    .zip(&self.stranded)
+                    .map(work)
+                    .enumerate(),
+            )
+        };
+        self.time += dt;
+        first.map_or(Ok(()), Err)
+    }
+
+    /// Stages 4, 5 and 6 in one sweep: each vessel's forces, its helmsman's orders and its
+    /// step, in that order (the same results as the three stages one after the other, since
+    /// each reads and writes only its own vessel).
+    pub fn vessel_stages(&mut self) -> Result<(), Divergence> {
+        let (s, dt) = (self.setting(), self.dt);
+        let work = |(((v, f), h), st): (((&mut Vessel, &mut Felt), &mut Helm), &bool)| {
+            forces(v, f, *st, s, dt);
+            h.orders(v, f, dt);
+            advance(v, *st, s, dt)
+        };
+        let first = if self.vessels.len() >= PARALLEL_MIN_VESSELS {
+            self.vessels
+                .par_iter_mut()
+                .zip(self.felt.par_iter_mut())
+                .zip(self.helms.par_iter_mut())
+                .zip(self.stranded.par_iter())
+                .with_min_len(PARALLEL_CHUNK)
+                .map(work)
+                .enumerate()
+                .filter_map(|(i, r)| r.err().map(|e| (i, e)))
+                .min_by_key(|(i, _)| *i)
+                .map(|(_, e)| e)
+        } else {
+            first_error(
+                self.vessels
+                    .iter_mut()
+                    .zip(self.felt.iter_mut())
+                    .zip(self.helms.iter_mut())
+                    .zip(&self.stranded)
+                    .map(work)
+                    .enumerate(),
+            )
+        };
+        self.time += dt;
+        first.map_or(Ok(()), Err)
+    }
+}
