@@ -71,7 +71,10 @@ const HEADING_ANCHOR_RAD: f64 = 0.01;
 /// Kijima factors, which follow Teff, by at most about 1e-3 of themselves (the steepest, at
 /// H/T = 1.2, move about 10 per metre of draught).
 /// A choice, for speed: a vessel whose helmsman trims its revolutions every step would
-/// otherwise re-evaluate its squat and all its shallow-water factors every step.
+/// otherwise re-evaluate its squat and all its shallow-water factors every step. The same
+/// fraction of the blocked area (its own midship section plus the other ships' in its
+/// cross-section) holds the squat while ships pass (it moves squat by about 2e-5 of itself,
+/// more near a formula's critical speed; tested below 1e-4).
 pub const SQUAT_SPEED_TOLERANCE: f64 = 2e-5;
 
 /// What `sense` remembers between steps: the last squat evaluation and its inputs, and the
@@ -168,8 +171,14 @@ mod tests {
     #[test]
     fn squat_speed_tolerance_moves_no_squat_by_more_than_1e_4() {
         for f in Formula::ALL {
-            for speed in [1.0, 3.0, 6.0] {
-                let at = |v: f64| {
+            for (speed, other) in [
+                (1.0, 0.0),
+                (3.0, 0.0),
+                (6.0, 0.0),
+                (3.0, 200.0),
+                (5.0, 200.0),
+            ] {
+                let at = |v: f64, area: f64| {
                     squat::evaluate(
                         f,
                         &squat::Input {
@@ -184,14 +193,22 @@ mod tests {
                                 area_m2: 400.0 * 12.0,
                                 top_width_m: 472.0,
                             },
-                            other_ships_area_m2: 0.0,
+                            other_ships_area_m2: area,
                         },
                         ValidityPolicy::Clamp,
                     )
                     .0
                     .max_m()
                 };
-                let (a, b) = (at(speed), at(speed * (1.0 + SQUAT_SPEED_TOLERANCE)));
+                let a = at(speed, other);
+                let b = at(speed * (1.0 + SQUAT_SPEED_TOLERANCE), other);
+                // The blocked area B T + A_other moved by the same fraction.
+                let c = at(speed, other + SQUAT_SPEED_TOLERANCE * (26.0 * 8.7 + other));
+                assert!(
+                    (c - a).abs() <= 1e-4 * a.abs(),
+                    "{} {speed} {other}: {a} {c}",
+                    f.name()
+                );
                 assert!(
                     (b - a).abs() <= 1e-4 * a.abs(),
                     "{} {speed}: {a} {b}",
@@ -295,9 +312,17 @@ impl Vessel {
         let depth = water.depth;
         let memo = &mut self.memo;
         // The squat is re-evaluated when the water or the speed has changed (see
-        // SQUAT_SPEED_TOLERANCE); a vessel holding its speed in the same water reuses it.
-        let same = memo.squat_water == Some(water)
-            && (speed - memo.squat_speed).abs() <= SQUAT_SPEED_TOLERANCE * memo.squat_speed;
+        // SQUAT_SPEED_TOLERANCE); a vessel holding its speed in the same water reuses it. The
+        // other ships' section counts as changed when the blocked area B T + A_other has moved
+        // by more than the same fraction.
+        let own_area = s.beam * s.draught;
+        let same = memo.squat_water.is_some_and(|m| {
+            m.depth == water.depth
+                && m.section == water.section
+                && (m.other_ships_area_m2 - water.other_ships_area_m2).abs()
+                    <= SQUAT_SPEED_TOLERANCE * (own_area + m.other_ships_area_m2)
+        }) && (speed - memo.squat_speed).abs()
+            <= SQUAT_SPEED_TOLERANCE * memo.squat_speed;
         let (sq, sq_out) = if same {
             memo.squat
         } else {
