@@ -33,7 +33,8 @@ pub fn outline(lpp: f64, beam: f64) -> ConvexPolygon {
 pub fn touching(a: &Hull, b: &Hull) -> bool {
     // The bounding circles first: most candidate pairs are far apart.
     let (dx, dy) = (b.x - a.x, b.y - a.y);
-    let reach = 0.5 * (a.lpp.hypot(a.beam) + b.lpp.hypot(b.beam));
+    let half_diagonal = |h: &Hull| 0.5 * (h.lpp * h.lpp + h.beam * h.beam).sqrt();
+    let reach = half_diagonal(a) + half_diagonal(b);
     if dx * dx + dy * dy > reach * reach {
         return false;
     }

@@ -258,9 +258,15 @@ pub fn sin_profile(k2: f64, shift: f64, k3: f64, k4: f64, xi: f64) -> f64 {
     (k2 * std::f64::consts::PI * (xi + shift)).sin() * (-k3 * xi * xi).exp() * (1.0 + k4 * xi)
 }
 
-/// The multiplier [(H/T)/1.5]^p1 [(Sp/L)/std]^p2 [L1/L2]^p3.
+/// The multiplier [(H/T)/1.5]^p1 [(Sp/L)/std]^p2 [L1/L2]^p3, as exp of the sum of the
+/// exponents times the logarithms (one exp for three powers; a ratio at its standard adds
+/// nothing, exactly).
 pub fn multiplier(r: &Ratios, sp_standard: f64, p: [f64; 3]) -> f64 {
-    (r.h_over_t / 1.5).powf(p[0]) * (r.sp_over_l / sp_standard).powf(p[1]) * r.l1_over_l2.powf(p[2])
+    let term = |x: f64, e: f64| if x == 1.0 { 0.0 } else { e * x.ln() };
+    (term(r.h_over_t / 1.5, p[0])
+        + term(r.sp_over_l / sp_standard, p[1])
+        + term(r.l1_over_l2, p[2]))
+    .exp()
 }
 
 /// Non-dimensional coefficients for the two ships of a pair.
@@ -275,6 +281,35 @@ pub struct Coefficients {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn multiplier_is_the_product_of_the_powers() {
+        for (h, sp, l) in [
+            (1.2, 1.0, 1.0),
+            (1.5, 0.5, 1.0),
+            (2.3, 0.31, 0.62),
+            (1.1, 3.9, 1.7),
+        ] {
+            let r = Ratios {
+                h_over_t: h,
+                sp_over_l: sp,
+                l1_over_l2: l,
+                speed_ratio: 1.0,
+            };
+            let p = [-2.25, -1.25, -2.5];
+            let want = (h / 1.5f64).powf(p[0]) * (sp / 0.5f64).powf(p[1]) * l.powf(p[2]);
+            let got = multiplier(&r, 0.5, p);
+            assert!((got - want).abs() <= 1e-13 * want, "{got} {want}");
+        }
+        // At the standard ratios, exactly 1.
+        let std = Ratios {
+            h_over_t: 1.5,
+            sp_over_l: 0.5,
+            l1_over_l2: 1.0,
+            speed_ratio: 1.0,
+        };
+        assert_eq!(multiplier(&std, 0.5, [-2.25, -1.25, -2.5]), 1.0);
+    }
 
     /// formulas.md 14.10, filter values A at xi' = -1, -0.5, 0, 0.5, 1.
     #[test]
