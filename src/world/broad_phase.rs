@@ -17,6 +17,7 @@
 use parry2d_f64::bounding_volume::Aabb;
 use parry2d_f64::math::Vector;
 use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy, BvhWorkspace};
+use rayon::slice::ParallelSliceMut;
 
 /// Trees with at least this many leaves are refitted on rayon's threads (parry2d's
 /// `refit_parallel`: the same tree as the sequential refit).
@@ -76,6 +77,17 @@ impl BroadPhase {
     pub fn update(&mut self, boxes: impl Iterator<Item = Aabb>) {
         self.boxes.clear();
         self.boxes.extend(boxes);
+        self.find_pairs();
+    }
+
+    /// The boxes, to be filled with this step's (one per vessel, in vessel order) before
+    /// [`Self::find_pairs`].
+    pub fn boxes_mut(&mut self) -> &mut Vec<Aabb> {
+        &mut self.boxes
+    }
+
+    /// The pairs of the boxes as they are.
+    pub fn find_pairs(&mut self) {
         let n = self.boxes.len();
         self.pairs.clear();
         if n < 2 {
@@ -106,7 +118,11 @@ impl BroadPhase {
             .traverse_bvtt_single_tree::<false>(&mut self.workspace, &mut |a, b| {
                 packed.push((u64::from(a.min(b)) << 32) | u64::from(a.max(b)));
             });
-        packed.sort_unstable();
+        if packed.len() >= PARALLEL_REFIT_MIN {
+            packed.par_sort_unstable();
+        } else {
+            packed.sort_unstable();
+        }
         self.pairs.extend(
             packed
                 .iter()

@@ -336,30 +336,16 @@ impl World {
         }
     }
 
-    /// Every vessel's hull as the pair models see it, from its state and water now.
+    /// Every vessel's hull as the pair models see it, from its state and water now, and its
+    /// box for the broad phase (inflated by the interaction range).
     fn refresh_hulls(&mut self) {
         let (vessels, felt) = (&self.vessels, &self.felt);
         map_indexed(vessels.len(), &mut self.hulls, |i| {
             hull(&vessels[i], &felt[i])
         });
-    }
-
-    /// Stage 2: the broad phase's candidate pairs.
-    pub fn broad_phase(&mut self) {
-        if self.hulls_placed && self.hulls.len() == self.vessels.len() {
-            // The events stage left every hull where its vessel is; only the water has been
-            // sensed anew since (a vessel moved from outside the world gets a new hull).
-            for ((h, v), f) in self.hulls.iter_mut().zip(&self.vessels).zip(&self.felt) {
-                if h.x == v.state[0] && h.y == v.state[1] && h.psi == v.state[2] {
-                    h.depth = f.local.depth_m;
-                } else {
-                    *h = hull(v, f);
-                }
-            }
-        } else {
-            self.refresh_hulls();
-        }
-        self.broad.update(self.hulls.iter().map(|h| {
+        let hulls = &self.hulls;
+        map_indexed(hulls.len(), self.broad.boxes_mut(), |i| {
+            let h = &hulls[i];
             hull_box(
                 [h.x, h.y],
                 (h.sin_psi, h.cos_psi),
@@ -367,7 +353,31 @@ impl World {
                 h.beam,
                 INTERACTION_RANGE_L * h.lpp,
             )
-        }));
+        });
+    }
+
+    /// Stage 2: the broad phase's candidate pairs.
+    pub fn broad_phase(&mut self) {
+        if self.hulls_placed && self.hulls.len() == self.vessels.len() {
+            // The events stage left every hull (and its box) where its vessel is; only the
+            // water has been sensed anew since. A vessel moved from outside the world since
+            // gets everything anew.
+            let moved = self
+                .hulls
+                .iter()
+                .zip(&self.vessels)
+                .any(|(h, v)| h.x != v.state[0] || h.y != v.state[1] || h.psi != v.state[2]);
+            if moved {
+                self.refresh_hulls();
+            } else {
+                for (h, f) in self.hulls.iter_mut().zip(&self.felt) {
+                    h.depth = f.local.depth_m;
+                }
+            }
+        } else {
+            self.refresh_hulls();
+        }
+        self.broad.find_pairs();
     }
 
     /// Stage 7: grounding, bank contact, hull contact, near misses. What holds is found in
