@@ -17,11 +17,6 @@
 use parry2d_f64::bounding_volume::Aabb;
 use parry2d_f64::math::Vector;
 use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy, BvhWorkspace};
-use rayon::slice::ParallelSliceMut;
-
-/// Trees with at least this many leaves are refitted on rayon's threads (parry2d's
-/// `refit_parallel`: the same tree as the sequential refit).
-pub const PARALLEL_REFIT_MIN: usize = 4096;
 
 /// A hull's box is inflated by this many of its lengths on every side.
 pub const INTERACTION_RANGE_L: f64 = 2.0;
@@ -44,8 +39,9 @@ pub struct BroadPhase {
     bvh: Bvh,
     workspace: BvhWorkspace,
     boxes: Vec<Aabb>,
-    /// The pairs as found, packed (workspace).
+    /// The pairs as found, packed, and a buffer for sorting them (workspace).
     packed: Vec<u64>,
+    scratch: Vec<u64>,
     /// Candidate pairs (i, j), i < j, sorted.
     pub pairs: Vec<(usize, usize)>,
 }
@@ -70,7 +66,7 @@ impl BroadPhase {
                 * std::mem::size_of::<parry2d_f64::partitioning::BvhNodeWide>()
             + self.boxes.capacity() * std::mem::size_of::<Aabb>()
             + self.pairs.capacity() * std::mem::size_of::<(usize, usize)>()
-            + self.packed.capacity() * std::mem::size_of::<u64>()
+            + (self.packed.capacity() + self.scratch.capacity()) * std::mem::size_of::<u64>()
     }
 
     /// Update with this step's boxes (one per vessel, in vessel order) and find the pairs.
@@ -103,11 +99,7 @@ impl BroadPhase {
             for (i, b) in self.boxes.iter().enumerate() {
                 self.bvh.insert_or_update_partially(*b, i as u32, 0.0);
             }
-            if n >= PARALLEL_REFIT_MIN {
-                self.bvh.refit_parallel(&mut self.workspace);
-            } else {
-                self.bvh.refit(&mut self.workspace);
-            }
+            self.bvh.refit(&mut self.workspace);
             self.bvh.optimize_incremental(&mut self.workspace);
         }
         // The tree against itself: every overlapping pair of leaves once, packed as
@@ -118,17 +110,50 @@ impl BroadPhase {
             .traverse_bvtt_single_tree::<false>(&mut self.workspace, &mut |a, b| {
                 packed.push((u64::from(a.min(b)) << 32) | u64::from(a.max(b)));
             });
-        if packed.len() >= PARALLEL_REFIT_MIN {
-            packed.par_sort_unstable();
-        } else {
-            packed.sort_unstable();
-        }
+        sort_keys(packed, &mut self.scratch, n);
         self.pairs.extend(
             packed
                 .iter()
                 .map(|k| ((k >> 32) as usize, (k & 0xffff_ffff) as usize)),
         );
     }
+}
+
+/// Sort pair keys (low << 32 | high, both below `n`): a least-significant-digit radix sort in
+/// 8-bit digits over the bytes the indices use (two for a world under 65,536 vessels, so four
+/// passes), through `scratch`; the same order as a comparison sort, in linear time.
+fn sort_keys(keys: &mut Vec<u64>, scratch: &mut Vec<u64>, n: usize) {
+    let bytes = (usize::BITS - n.max(1).leading_zeros()).div_ceil(8) as usize;
+    if bytes > 2 || keys.len() < 64 {
+        keys.sort_unstable();
+        return;
+    }
+    scratch.clear();
+    scratch.resize(keys.len(), 0);
+    // Digits, least significant first: the high index's bytes, then the low index's.
+    let shifts: &[u32] = if bytes == 1 {
+        &[0, 32]
+    } else {
+        &[0, 8, 32, 40]
+    };
+    let (mut from, mut to) = (keys, scratch);
+    for &shift in shifts {
+        let mut count = [0usize; 257];
+        for k in from.iter() {
+            count[((k >> shift) & 0xff) as usize + 1] += 1;
+        }
+        for d in 0..256 {
+            count[d + 1] += count[d];
+        }
+        for &k in from.iter() {
+            let d = ((k >> shift) & 0xff) as usize;
+            to[count[d]] = k;
+            count[d] += 1;
+        }
+        std::mem::swap(&mut from, &mut to);
+    }
+    // An even number of passes leaves the sorted keys back in `keys`.
+    debug_assert!(shifts.len().is_multiple_of(2));
 }
 
 #[cfg(test)]
@@ -166,6 +191,29 @@ mod tests {
 
     /// The broad phase returns exactly the pairs a brute-force O(N^2) check returns, over
     /// random configurations that move from step to step.
+    #[test]
+    fn radix_sort_sorts() {
+        let mut rng = Lcg(9);
+        for (n, len) in [
+            (10usize, 100usize),
+            (300, 5000),
+            (60_000, 20_000),
+            (70_000, 3000),
+        ] {
+            let mut keys: Vec<u64> = (0..len)
+                .map(|_| {
+                    let a = (rng.next() * n as f64) as u64;
+                    let b = (rng.next() * n as f64) as u64;
+                    (a.min(b) << 32) | a.max(b)
+                })
+                .collect();
+            let mut want = keys.clone();
+            want.sort_unstable();
+            sort_keys(&mut keys, &mut Vec::new(), n);
+            assert_eq!(keys, want, "{n}");
+        }
+    }
+
     #[test]
     fn same_pairs_as_brute_force() {
         for (seed, n, extent) in [
