@@ -21,22 +21,61 @@
 
 use crate::units::wrap_pi;
 
-/// A track to follow: points [north, east], m, and each segment's speed limit, m/s.
+/// A track to follow: points [north, east], m, and each segment's speed limit, m/s; with
+/// each segment's direction and the turn at its end, worked out once ([`Track::new`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Track {
     pub points: Vec<[f64; 2]>,
     /// Speed limit of segment k (points k to k + 1), m/s (infinite: none).
     pub speed_limit_m_s: Vec<f64>,
+    /// Direction of segment k, rad from north, and its length, m.
+    direction: Vec<(f64, f64)>,
+    /// tan(|turn| / 2) of the turn at the end of segment k (to the first point at least
+    /// `turn_probe_m` beyond it), capped at 2; 0 after the last segment.
+    half_turn_tan: Vec<f64>,
 }
 
 impl Track {
+    /// A track through `points` with a speed limit per segment. `turn_probe_m` is how far
+    /// beyond a waypoint the direction on is taken (the acceptance radius: a short join
+    /// between two legs' lane lines is not a turn of its own).
+    pub fn new(points: Vec<[f64; 2]>, speed_limit_m_s: Vec<f64>, turn_probe_m: f64) -> Track {
+        let n = points.len().saturating_sub(1);
+        let direction: Vec<(f64, f64)> = (0..n)
+            .map(|k| {
+                let (a, b) = (points[k], points[k + 1]);
+                ((b[1] - a[1]).atan2(b[0] - a[0]), crate::fairway::dist(a, b))
+            })
+            .collect();
+        let half_turn_tan = (0..n)
+            .map(|k| {
+                if k + 1 == n {
+                    return 0.0;
+                }
+                let end = points[k + 1];
+                let after = points[k + 2..]
+                    .iter()
+                    .find(|q| crate::fairway::dist(**q, end) >= turn_probe_m)
+                    .unwrap_or(&points[n]);
+                let next = (after[1] - end[1]).atan2(after[0] - end[0]);
+                (0.5 * wrap_pi(next - direction[k].0).abs()).tan().min(2.0)
+            })
+            .collect();
+        Track {
+            points,
+            speed_limit_m_s,
+            direction,
+            half_turn_tan,
+        }
+    }
+
     pub fn segments(&self) -> usize {
         self.points.len().saturating_sub(1)
     }
 
     /// Length of segment k, m.
     pub fn segment_length_m(&self, k: usize) -> f64 {
-        crate::fairway::dist(self.points[k], self.points[k + 1])
+        self.direction[k].1
     }
 
     pub fn length_m(&self) -> f64 {
@@ -71,10 +110,8 @@ pub struct Guidance {
 /// Along-track and cross-track position of `p` on segment k: (s, e, length, alpha).
 fn project(track: &Track, k: usize, p: [f64; 2]) -> (f64, f64, f64, f64) {
     let (a, b) = (track.points[k], track.points[k + 1]);
-    let (dn, de) = (b[0] - a[0], b[1] - a[1]);
-    let len = (dn * dn + de * de).sqrt();
-    let alpha = de.atan2(dn);
-    let (s, c) = (de / len, dn / len);
+    let (alpha, len) = track.direction[k];
+    let (s, c) = ((b[1] - a[1]) / len, (b[0] - a[0]) / len);
     let (x, y) = (p[0] - a[0], p[1] - a[1]);
     (x * c + y * s, -x * s + y * c, len, alpha)
 }
@@ -86,21 +123,11 @@ impl Los {
         loop {
             let (s, e, len, alpha) = project(track, segment, p);
             let end = track.points[segment + 1];
-            let mut radius = self.acceptance_m;
-            if segment < last {
-                // The direction on from the waypoint, to the first point at least R beyond it
-                // (a short join between two legs' lane lines is not a turn of its own).
-                let after = track.points[segment + 2..]
-                    .iter()
-                    .find(|q| crate::fairway::dist(**q, end) >= self.acceptance_m)
-                    .unwrap_or(&track.points[last + 1]);
-                let next = (after[1] - end[1]).atan2(after[0] - end[0]);
-                let turn = wrap_pi(next - alpha).abs();
-                // Capped at 2 R_turn (a turn of about 127 deg): sharper turns are not sailed
-                // on one circle.
-                let wheel_over = self.turn_radius_m * (0.5 * turn).tan().min(2.0);
-                radius = radius.max(wheel_over);
-            }
+            // The wheel-over distance, capped at 2 R_turn (a turn of about 127 deg): sharper
+            // turns are not sailed on one circle ([`Track::new`] takes the turn).
+            let radius = self
+                .acceptance_m
+                .max(self.turn_radius_m * track.half_turn_tan[segment]);
             let reached = crate::fairway::dist(p, end) <= radius || s >= len;
             if reached && segment < last {
                 segment += 1;
@@ -123,10 +150,11 @@ mod tests {
     use std::f64::consts::FRAC_PI_2;
 
     fn track() -> Track {
-        Track {
-            points: vec![[0.0, 0.0], [1000.0, 0.0], [1000.0, 1000.0]],
-            speed_limit_m_s: vec![5.0, 3.0],
-        }
+        Track::new(
+            vec![[0.0, 0.0], [1000.0, 0.0], [1000.0, 1000.0]],
+            vec![5.0, 3.0],
+            100.0,
+        )
     }
 
     #[test]

@@ -299,6 +299,13 @@ impl Vessel {
         v
     }
 
+    /// sin and cos of the heading, from the heading's anchor by angle addition (within 2e-15
+    /// of libm's; libm's when the heading has moved 0.02 rad or more from the anchor).
+    pub fn heading_sin_cos(&self) -> (f64, f64) {
+        let (psi_a, s0, c0) = self.heading_anchor;
+        sin_cos_near(self.state[2], psi_a, s0, c0)
+    }
+
     pub fn speed(&self) -> f64 {
         (self.state[3] * self.state[3] + self.state[4] * self.state[4]).sqrt()
     }

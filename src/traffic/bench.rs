@@ -135,10 +135,11 @@ pub fn world(vessels: usize) -> Result<World, InputError> {
         let mut v = template.clone();
         v.name = format!("v{k}");
         v.state = [p[0], p[1], psi, SPEED_M_S, 0.0, 0.0];
-        let track = Arc::new(Track {
-            points: vec![p, end],
-            speed_limit_m_s: vec![f64::INFINITY],
-        });
+        let track = Arc::new(Track::new(
+            vec![p, end],
+            vec![f64::INFINITY],
+            params.los.acceptance_m,
+        ));
         helms.push(Helm::Route(RouteFollower::new(
             track,
             params.clone(),

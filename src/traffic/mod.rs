@@ -135,10 +135,7 @@ pub fn route_track(f: &crate::fairway::Fairway, r: &route::Route) -> Track {
         .iter()
         .map(|&l| f.legs[l].speed_limit_kn.map_or(f64::INFINITY, kn_to_ms))
         .collect();
-    Track {
-        points,
-        speed_limit_m_s,
-    }
+    Track::new(points, speed_limit_m_s, 0.0)
 }
 
 /// The time to sail a track at `speed` held to each segment's limit, s.
@@ -148,8 +145,9 @@ pub fn ideal_time_s(t: &Track, speed: f64) -> f64 {
         .sum()
 }
 
-/// The track from `along_m` on: the point there, then the rest.
-fn track_from(t: &Track, along_m: f64) -> Track {
+/// The track from `along_m` on: the point there, then the rest; turns are taken over
+/// `turn_probe_m` (see [`Track::new`]).
+fn track_from(t: &Track, along_m: f64, turn_probe_m: f64) -> Track {
     let mut left = along_m;
     for k in 0..t.segments() {
         let len = t.segment_length_m(k);
@@ -158,14 +156,11 @@ fn track_from(t: &Track, along_m: f64) -> Track {
             let (a, b) = (t.points[k], t.points[k + 1]);
             let mut points = vec![[a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])]];
             points.extend_from_slice(&t.points[k + 1..]);
-            return Track {
-                points,
-                speed_limit_m_s: t.speed_limit_m_s[k..].to_vec(),
-            };
+            return Track::new(points, t.speed_limit_m_s[k..].to_vec(), turn_probe_m);
         }
         left -= len;
     }
-    t.clone()
+    Track::new(t.points.clone(), t.speed_limit_m_s.clone(), turn_probe_m)
 }
 
 impl Traffic {
@@ -277,7 +272,8 @@ impl Traffic {
         let entry = &self.setup.fleet[a.fleet];
         let ship = &entry.ship;
         let full = &self.tracks[&(at, a.destination)];
-        let track = Arc::new(track_from(full, ship.lpp));
+        let params = &self.params[a.fleet];
+        let track = Arc::new(track_from(full, ship.lpp, params.los.acceptance_m));
         let p = track.points[0];
         let clear = ENTRY_CLEARANCE_L * ship.lpp;
         if self
@@ -352,13 +348,7 @@ impl Traffic {
         })?;
         v.rudder = neutral;
         v.rudder_order = neutral;
-        let helm = RouteFollower::new(
-            track,
-            self.params[a.fleet].clone(),
-            &v,
-            entry.service_speed_m_s,
-            neutral,
-        );
+        let helm = RouteFollower::new(track, params.clone(), &v, entry.service_speed_m_s, neutral);
         Ok(Some((v, Helm::Route(helm))))
     }
 

@@ -455,16 +455,19 @@ fn map_indexed<O: Send>(n: usize, out: &mut Vec<O>, f: impl Fn(usize) -> O + Syn
 
 /// A vessel as the pair models see it.
 fn hull(v: &Vessel, f: &Felt) -> ship_ship::Hull {
-    ship_ship::Hull::new(
-        v.state[0],
-        v.state[1],
-        v.state[2],
-        v.speed(),
-        v.ship.lpp,
-        v.ship.beam,
-        v.ship.draught,
-        f.local.depth_m,
-    )
+    let (sin_psi, cos_psi) = v.heading_sin_cos();
+    ship_ship::Hull {
+        x: v.state[0],
+        y: v.state[1],
+        psi: v.state[2],
+        speed: v.speed(),
+        lpp: v.ship.lpp,
+        beam: v.ship.beam,
+        draught: v.ship.draught,
+        depth: f.local.depth_m,
+        sin_psi,
+        cos_psi,
+    }
 }
 
 /// Under-keel clearance at the deepest end, m: depth minus the static draught at bow and
