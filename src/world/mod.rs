@@ -441,6 +441,12 @@ impl World {
 /// out[k] = f(k) for k in 0..n, on rayon's threads for n of [`PARALLEL_MIN_VESSELS`] or more
 /// (the same values either way), reusing `out`'s storage.
 fn map_indexed<O: Send>(n: usize, out: &mut Vec<O>, f: impl Fn(usize) -> O + Sync + Send) {
+    // Grow by an eighth over the need, not by doubling: the number of pairs drifts up and
+    // down by a few from step to step, and a doubled buffer would be half empty.
+    if out.capacity() < n {
+        out.clear();
+        out.reserve_exact(n + n / 8);
+    }
     if n >= PARALLEL_MIN_VESSELS {
         (0..n)
             .into_par_iter()
