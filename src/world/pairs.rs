@@ -13,6 +13,10 @@ use crate::validity::{Model, ValidityPolicy};
 
 use super::{PARALLEL_CHUNK, PARALLEL_MIN_VESSELS};
 
+/// Varyani's ratio names as validity input ids, looked up once.
+static RATIO_IDS: std::sync::LazyLock<[u8; 4]> =
+    std::sync::LazyLock::new(|| ship_ship::varyani::RATIO_NAMES.map(crate::validity::input_id));
+
 /// A vessel ahead, as a helmsman keeping his distance sees it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Ahead {
@@ -105,11 +109,11 @@ impl World {
                 if f.pair.is_none_or(|(_, xi, _, _)| e.xi.abs() < xi.abs()) {
                     f.pair = Some((p.kind, e.xi, e.cy, e.cn));
                 }
-                let mut names = [""; 4];
+                let mut ids = [0u8; 4];
                 let mut m = 0;
-                for (out, name) in e.outside.iter().zip(ship_ship::varyani::RATIO_NAMES) {
+                for (out, id) in e.outside.iter().zip(*RATIO_IDS) {
                     if *out {
-                        names[m] = name;
+                        ids[m] = id;
                         m += 1;
                     }
                 }
@@ -118,7 +122,7 @@ impl World {
                         Kind::Overtaking => Model::VaryaniOvertaking,
                         _ => Model::VaryaniEncounter,
                     };
-                    v.validity.note(model, &names[..m], dt);
+                    v.validity.note_ids(model, &ids[..m], dt);
                 }
             }
         };
