@@ -287,8 +287,7 @@ impl World {
     /// One step of the world: the stages of [`STAGES`], each timed when `profile` is set.
     pub fn step(&mut self) -> Result<(), Divergence> {
         if !self.profile {
-            self.sense();
-            self.broad_phase();
+            self.sense_and_broad_phase();
             self.pairs();
             self.vessel_stages()?;
             self.events();
@@ -320,20 +319,7 @@ impl World {
 
     /// Stage 1: the local water of every vessel; clears last step's interaction.
     pub fn sense(&mut self) {
-        let water = &self.waterway;
-        let work = |(v, f): (&Vessel, &mut Felt)| {
-            let hint = f.local.corridor;
-            *f = Felt::empty(water.sense_near(v.state[0], v.state[1], v.state[2], hint));
-        };
-        if self.vessels.len() >= PARALLEL_MIN_VESSELS {
-            self.vessels
-                .par_iter()
-                .zip(self.felt.par_iter_mut())
-                .with_min_len(PARALLEL_CHUNK)
-                .for_each(work);
-        } else {
-            self.vessels.iter().zip(self.felt.iter_mut()).for_each(work);
-        }
+        sense_all(&self.waterway, &self.vessels, &mut self.felt);
     }
 
     /// Every vessel's hull as the pair models see it, from its state and water now, and its
@@ -358,26 +344,52 @@ impl World {
 
     /// Stage 2: the broad phase's candidate pairs.
     pub fn broad_phase(&mut self) {
-        if self.hulls_placed && self.hulls.len() == self.vessels.len() {
-            // The events stage left every hull (and its box) where its vessel is; only the
-            // water has been sensed anew since. A vessel moved from outside the world since
-            // gets everything anew.
-            let moved = self
+        self.place_hulls();
+        self.hull_depths();
+        self.broad.find_pairs();
+    }
+
+    /// Make sure every hull and its box are where its vessel is: the events stage left them
+    /// so, unless vessels entered or left, or a vessel was moved from outside the world.
+    fn place_hulls(&mut self) {
+        let placed = self.hulls_placed
+            && self.hulls.len() == self.vessels.len()
+            && self
                 .hulls
                 .iter()
                 .zip(&self.vessels)
-                .any(|(h, v)| h.x != v.state[0] || h.y != v.state[1] || h.psi != v.state[2]);
-            if moved {
-                self.refresh_hulls();
-            } else {
-                for (h, f) in self.hulls.iter_mut().zip(&self.felt) {
-                    h.depth = f.local.depth_m;
-                }
-            }
-        } else {
+                .all(|(h, v)| h.x == v.state[0] && h.y == v.state[1] && h.psi == v.state[2]);
+        if !placed {
             self.refresh_hulls();
         }
-        self.broad.find_pairs();
+    }
+
+    /// The hulls' depths from this step's water.
+    fn hull_depths(&mut self) {
+        for (h, f) in self.hulls.iter_mut().zip(&self.felt) {
+            h.depth = f.local.depth_m;
+        }
+    }
+
+    /// Stages 1 and 2 at once, for a step that is not profiled: the broad phase's tree
+    /// (which needs only the hulls' boxes, placed by the last step) is updated on one thread
+    /// while the vessels sense their water on the others. The same results as one stage
+    /// after the other.
+    fn sense_and_broad_phase(&mut self) {
+        self.place_hulls();
+        let (water, vessels, felt, broad) = (
+            &self.waterway,
+            &self.vessels,
+            &mut self.felt,
+            &mut self.broad,
+        );
+        if vessels.len() >= PARALLEL_MIN_VESSELS {
+            rayon::join(|| sense_all(water, vessels, felt), || broad.find_pairs());
+        } else {
+            sense_all(water, vessels, felt);
+            broad.find_pairs();
+        }
+        self.hull_depths();
     }
 
     /// Stage 7: grounding, bank contact, hull contact, near misses. What holds is found in
@@ -435,6 +447,24 @@ impl World {
             }
         }
         self.events.end_pairs();
+    }
+}
+
+/// Every vessel's local water into `felt` (emptied of last step's interaction), each
+/// vessel's last corridor its hint.
+fn sense_all(water: &Waterway, vessels: &[Vessel], felt: &mut [Felt]) {
+    let work = |(v, f): (&Vessel, &mut Felt)| {
+        let hint = f.local.corridor;
+        *f = Felt::empty(water.sense_near(v.state[0], v.state[1], v.state[2], hint));
+    };
+    if vessels.len() >= PARALLEL_MIN_VESSELS {
+        vessels
+            .par_iter()
+            .zip(felt.par_iter_mut())
+            .with_min_len(PARALLEL_CHUNK)
+            .for_each(work);
+    } else {
+        vessels.iter().zip(felt.iter_mut()).for_each(work);
     }
 }
 
