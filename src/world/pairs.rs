@@ -54,6 +54,35 @@ pub struct PairEffect {
     pub pair: Option<ship_ship::Pair>,
 }
 
+/// For each vessel (of `n`), the indices of the pairs it is in, in the pairs' order:
+/// `incidence[start[k]..start[k + 1]]` (a counting sort; `cursor` is its workspace).
+fn incidence_lists(
+    pairs: &[(usize, usize)],
+    n: usize,
+    start: &mut Vec<u32>,
+    incidence: &mut Vec<u32>,
+    cursor: &mut Vec<u32>,
+) {
+    start.clear();
+    start.resize(n + 1, 0);
+    for &(i, j) in pairs {
+        start[i + 1] += 1;
+        start[j + 1] += 1;
+    }
+    for k in 0..n {
+        start[k + 1] += start[k];
+    }
+    incidence.resize(2 * pairs.len(), 0);
+    cursor.clear();
+    cursor.extend_from_slice(&start[..n]);
+    for (k, &(i, j)) in pairs.iter().enumerate() {
+        for v in [i, j] {
+            incidence[cursor[v] as usize] = k as u32;
+            cursor[v] += 1;
+        }
+    }
+}
+
 impl World {
     /// Stage 3: every candidate pair's blockage and ship-to-ship forces, evaluated in
     /// parallel into the pair workspace, and summed into both vessels in the pairs' fixed
@@ -62,31 +91,28 @@ impl World {
         let (vessels, felt, hulls) = (&self.vessels, &self.felt, &self.hulls);
         let (models, policy) = (self.models, self.policy);
         let pairs = &self.broad.pairs;
-        map_indexed(pairs.len(), &mut self.pair_out, |k| {
-            let (i, j) = pairs[k];
-            pair_effect(vessels, felt, hulls, i, j, &models, policy)
-        });
-        // Each vessel's pairs, in the pairs' order (a counting sort into `incidence`), so that
-        // every vessel sums its contributions in that fixed order, in parallel.
         let n = self.vessels.len();
-        let start = &mut self.incidence_start;
-        start.clear();
-        start.resize(n + 1, 0);
-        for &(i, j) in pairs {
-            start[i + 1] += 1;
-            start[j + 1] += 1;
-        }
-        for k in 0..n {
-            start[k + 1] += start[k];
-        }
-        self.incidence.resize(2 * pairs.len(), 0);
-        self.cursor.clear();
-        self.cursor.extend_from_slice(&start[..n]);
-        for (k, &(i, j)) in pairs.iter().enumerate() {
-            for v in [i, j] {
-                self.incidence[self.cursor[v] as usize] = k as u32;
-                self.cursor[v] += 1;
-            }
+        let pair_out = &mut self.pair_out;
+        let mut evaluate = || {
+            map_indexed(pairs.len(), pair_out, |k| {
+                let (i, j) = pairs[k];
+                pair_effect(vessels, felt, hulls, i, j, &models, policy)
+            })
+        };
+        // Each vessel's pairs, in the pairs' order (a counting sort into `incidence`), so that
+        // every vessel sums its contributions in that fixed order, in parallel. It needs only
+        // the pairs, so it is built on one thread while the others evaluate them.
+        let (start, incidence, cursor) = (
+            &mut self.incidence_start,
+            &mut self.incidence,
+            &mut self.cursor,
+        );
+        let mut index = || incidence_lists(pairs, n, start, incidence, cursor);
+        if pairs.len() >= PARALLEL_MIN_VESSELS {
+            rayon::join(evaluate, index);
+        } else {
+            evaluate();
+            index();
         }
         let (start, incidence, out) = (&self.incidence_start, &self.incidence, &self.pair_out);
         let (dt, hulls) = (self.dt, &self.hulls);
