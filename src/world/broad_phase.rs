@@ -77,9 +77,9 @@ impl BroadPhase {
     }
 
     /// The boxes, to be filled with this step's (one per vessel, in vessel order) before
-    /// [`Self::find_pairs`].
-    pub fn boxes_mut(&mut self) -> &mut Vec<Aabb> {
-        &mut self.boxes
+    /// [`Self::find_pairs`], and the pairs of the last [`Self::find_pairs`].
+    pub fn boxes_and_pairs(&mut self) -> (&mut Vec<Aabb>, &Vec<(usize, usize)>) {
+        (&mut self.boxes, &self.pairs)
     }
 
     /// The pairs of the boxes as they are.

@@ -157,8 +157,9 @@ pub struct World {
     pub broad: BroadPhase,
     /// Each candidate pair's effect this step (workspace, in the pairs' order).
     pub pair_out: Vec<PairEffect>,
-    /// Per vessel or per pair flags of the events stage (workspace).
+    /// Per pair and per vessel flags of the events stage (workspace).
     flags: Vec<u8>,
+    vessel_flags: Vec<u8>,
     /// Each vessel's pairs (indices into the pairs), vessel by vessel from
     /// `incidence_start[k]`, and the fill cursor (workspace).
     incidence: Vec<u32>,
@@ -204,6 +205,7 @@ impl World {
             broad: BroadPhase::default(),
             pair_out: Vec::new(),
             flags: Vec::new(),
+            vessel_flags: Vec::new(),
             incidence: Vec::new(),
             incidence_start: Vec::new(),
             cursor: Vec::new(),
@@ -274,6 +276,7 @@ impl World {
             + self.pair_out.capacity() * size_of::<PairEffect>()
             + self.hulls.capacity() * size_of::<ship_ship::Hull>()
             + self.flags.capacity()
+            + self.vessel_flags.capacity()
             + (self.incidence.capacity() + self.incidence_start.capacity() + self.cursor.capacity())
                 * size_of::<u32>()
             + self.events.ongoing_bytes()
@@ -325,21 +328,8 @@ impl World {
     /// Every vessel's hull as the pair models see it, from its state and water now, and its
     /// box for the broad phase (inflated by the interaction range).
     fn refresh_hulls(&mut self) {
-        let (vessels, felt) = (&self.vessels, &self.felt);
-        map_indexed(vessels.len(), &mut self.hulls, |i| {
-            hull(&vessels[i], &felt[i])
-        });
-        let hulls = &self.hulls;
-        map_indexed(hulls.len(), self.broad.boxes_mut(), |i| {
-            let h = &hulls[i];
-            hull_box(
-                [h.x, h.y],
-                (h.sin_psi, h.cos_psi),
-                h.lpp,
-                h.beam,
-                INTERACTION_RANGE_L * h.lpp,
-            )
-        });
+        let (boxes, _) = self.broad.boxes_and_pairs();
+        hulls_into(&self.vessels, &self.felt, &mut self.hulls, boxes);
     }
 
     /// Stage 2: the broad phase's candidate pairs.
@@ -395,36 +385,54 @@ impl World {
     /// Stage 7: grounding, bank contact, hull contact, near misses. What holds is found in
     /// parallel (per vessel, then per pair); the log is then written in the world's order.
     pub fn events(&mut self) {
-        let (t, dt) = (self.time, self.dt);
+        let (t, dt, n) = (self.time, self.dt, self.vessels.len());
         let (vessels, felt) = (&self.vessels, &self.felt);
-        map_indexed(vessels.len(), &mut self.flags, |i| {
+        map_indexed(n, &mut self.vessel_flags, |i| {
             let (v, f) = (&vessels[i], &felt[i]);
             // The side reaches a bank at the keel's depth: the toe, plus the slope's run from
             // the bottom up to the keel. Off the fairway counts as on the bank.
             u8::from(f.ukc_m <= 0.0)
                 | (u8::from(f.local.side_on_bank(v.ship.beam, v.sensed.teff)) << 1)
         });
-        for i in 0..self.vessels.len() {
-            let v = &self.vessels[i];
-            let (id, p, fl) = (self.ids[i], [v.state[0], v.state[1]], self.flags[i]);
-            self.events
-                .set(i, id, EventKind::Grounding, fl & 1 != 0, t, dt, p);
-            let bank = fl & 2 != 0;
-            self.events
-                .set(i, id, EventKind::BankContact, bank, t, dt, p);
-            self.stranded[i] |= bank;
+        // At once: the vessels' events written into the log, in order, on one thread; and on
+        // the others, the hulls placed where the vessels are now (the next step's broad phase
+        // starts from them) and each pair's hull contact and domains tested (both are well
+        // within the broad phase's range).
+        let (log, stranded, ids, vflags) = (
+            &mut self.events,
+            &mut self.stranded,
+            &self.ids,
+            &self.vessel_flags,
+        );
+        let mut log_vessels = || {
+            for i in 0..n {
+                let v = &vessels[i];
+                let (id, p, fl) = (ids[i], [v.state[0], v.state[1]], vflags[i]);
+                log.set(i, id, EventKind::Grounding, fl & 1 != 0, t, dt, p);
+                let bank = fl & 2 != 0;
+                log.set(i, id, EventKind::BankContact, bank, t, dt, p);
+                stranded[i] |= bank;
+            }
+        };
+        let (hulls, pair_flags, domain) = (&mut self.hulls, &mut self.flags, self.models.domain);
+        let (boxes, pairs) = self.broad.boxes_and_pairs();
+        let mut test_pairs = || {
+            hulls_into(vessels, felt, hulls, boxes);
+            let hulls = &*hulls;
+            map_indexed(pairs.len(), pair_flags, |k| {
+                let (i, j) = pairs[k];
+                let (a, b) = (&hulls[i], &hulls[j]);
+                u8::from(contact::touching(a, b))
+                    | (u8::from(domain.violated(a, b) || domain.violated(b, a)) << 1)
+            });
+        };
+        if n >= PARALLEL_MIN_VESSELS {
+            rayon::join(log_vessels, test_pairs);
+        } else {
+            log_vessels();
+            test_pairs();
         }
-        // Hull contact and domains, on the broad phase's pairs (both are well within range),
-        // from the hulls where they are now (the next step's broad phase starts from them).
-        self.refresh_hulls();
         self.hulls_placed = true;
-        let (hulls, pairs, domain) = (&self.hulls, &self.broad.pairs, self.models.domain);
-        map_indexed(pairs.len(), &mut self.flags, |k| {
-            let (i, j) = pairs[k];
-            let (a, b) = (&hulls[i], &hulls[j]);
-            u8::from(contact::touching(a, b))
-                | (u8::from(domain.violated(a, b) || domain.violated(b, a)) << 1)
-        });
         self.events.begin_pairs();
         for (k, &fl) in self.flags.iter().enumerate() {
             if fl == 0 {
@@ -448,6 +456,28 @@ impl World {
         }
         self.events.end_pairs();
     }
+}
+
+/// Every vessel's hull from its state and water, and its broad-phase box (inflated by the
+/// interaction range).
+fn hulls_into(
+    vessels: &[Vessel],
+    felt: &[Felt],
+    hulls: &mut Vec<ship_ship::Hull>,
+    boxes: &mut Vec<parry2d_f64::bounding_volume::Aabb>,
+) {
+    map_indexed(vessels.len(), hulls, |i| hull(&vessels[i], &felt[i]));
+    let hulls = &*hulls;
+    map_indexed(hulls.len(), boxes, |i| {
+        let h = &hulls[i];
+        hull_box(
+            [h.x, h.y],
+            (h.sin_psi, h.cos_psi),
+            h.lpp,
+            h.beam,
+            INTERACTION_RANGE_L * h.lpp,
+        )
+    });
 }
 
 /// Every vessel's local water into `felt` (emptied of last step's interaction), each
