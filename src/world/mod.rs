@@ -356,8 +356,15 @@ impl World {
 
     /// The hulls' depths from this step's water.
     fn hull_depths(&mut self) {
-        for (h, f) in self.hulls.iter_mut().zip(&self.felt) {
-            h.depth = f.local.depth_m;
+        let work = |(h, f): (&mut ship_ship::Hull, &Felt)| h.depth = f.local.depth_m;
+        if self.hulls.len() >= PARALLEL_MIN_VESSELS {
+            self.hulls
+                .par_iter_mut()
+                .zip(self.felt.par_iter())
+                .with_min_len(PARALLEL_CHUNK)
+                .for_each(work);
+        } else {
+            self.hulls.iter_mut().zip(&self.felt).for_each(work);
         }
     }
 

@@ -166,15 +166,28 @@ impl World {
                 .enumerate()
                 .for_each(work);
         }
+        // The pair classes, counted (integers: the same sums in any order).
+        let class = |o: &PairEffect| match (o.pair, o.kind) {
+            (Some(p), _) if p.kind == Kind::Overtaking => [0, 1, 0, 0],
+            (Some(_), _) => [1, 0, 0, 0],
+            (None, Kind::Crossing) => [0, 0, 1, 0],
+            (None, _) => [0, 0, 0, 1],
+        };
+        let add = |a: [u64; 4], b: [u64; 4]| [a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]];
+        let k = if self.pair_out.len() >= PARALLEL_MIN_VESSELS {
+            self.pair_out
+                .par_iter()
+                .with_min_len(PARALLEL_CHUNK)
+                .map(class)
+                .reduce(|| [0; 4], add)
+        } else {
+            self.pair_out.iter().map(class).fold([0; 4], add)
+        };
         let c = &mut self.pair_counts;
-        for o in &self.pair_out {
-            match (o.pair, o.kind) {
-                (Some(p), _) if p.kind == Kind::Overtaking => c.overtaking += 1,
-                (Some(_), _) => c.encounter += 1,
-                (None, Kind::Crossing) => c.crossing += 1,
-                (None, _) => c.out_of_range += 1,
-            }
-        }
+        c.encounter += k[0];
+        c.overtaking += k[1];
+        c.crossing += k[2];
+        c.out_of_range += k[3];
     }
 }
 
