@@ -311,3 +311,32 @@ fn profiling_the_stages_changes_no_result() {
     };
     assert_eq!(run(false), run(true));
 }
+
+#[test]
+fn the_generated_world_is_the_same_on_1_2_and_4_threads() {
+    // 300 ships with route helmsmen, meeting in the other lane: every parallel stage and the
+    // overlapped ones (sense with the broad phase, the pair lists with the pairs, the log
+    // with the pair tests) run on rayon's threads at this size.
+    let run = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| {
+            let mut w = narrows::traffic::bench::world(300).unwrap();
+            for _ in 0..300 {
+                w.step().unwrap();
+            }
+            let f: Vec<_> = w.felt.iter().map(|f| (f.ships, f.bank, f.ukc_m)).collect();
+            (
+                w.vessels.iter().map(|v| v.state).collect::<Vec<_>>(),
+                f,
+                w.pair_counts,
+            )
+        })
+    };
+    let one = run(1);
+    assert!(one.2.encounter > 0, "{:?}", one.2);
+    assert_eq!(one, run(2));
+    assert_eq!(one, run(4));
+}
