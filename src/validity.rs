@@ -109,16 +109,18 @@ impl Model {
             Model::VaryaniOvertaking => "varyani_overtaking",
         }
     }
+    /// The model's slot in a [`ValidityTally`]: every squat formula shares one (a vessel's
+    /// Teff comes from one formula).
     fn slot(self) -> usize {
         match self {
             Model::KijimaShallowWater => 0,
             Model::ShallowSurgeResistance => 1,
-            Model::Squat(f) => 2 + f as usize,
-            Model::MmgPropellerQuadrant => 11,
-            Model::PerturbationSpeed => 12,
-            Model::NorrbinBank => 13,
-            Model::VaryaniEncounter => 14,
-            Model::VaryaniOvertaking => 15,
+            Model::Squat(_) => 2,
+            Model::MmgPropellerQuadrant => 3,
+            Model::PerturbationSpeed => 4,
+            Model::NorrbinBank => 5,
+            Model::VaryaniEncounter => 6,
+            Model::VaryaniOvertaking => 7,
         }
     }
 }
@@ -194,12 +196,20 @@ impl Exceedance {
 /// Per-vessel tally of exceedances, with a fixed slot per model.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct ValidityTally {
-    slots: [Exceedance; Model::ALL.len()],
+    slots: [Exceedance; TALLY_SLOTS],
+    /// The squat formula of the squat slot: the first one noted (a vessel's Teff comes from
+    /// one formula, and a run gives all its vessels the same; a tally merged from vessels
+    /// with different formulas would keep the first one's name).
+    squat: Option<Formula>,
 }
+
+/// Slots of a tally: one per model, the squat formulas sharing one.
+const TALLY_SLOTS: usize = 8;
 
 impl ValidityTally {
     /// Note that `model` was evaluated outside its box, on `inputs`, for one step of `dt` s.
     pub fn note(&mut self, model: Model, inputs: &[&'static str], dt: f64) {
+        self.name_squat(model);
         let e = &mut self.slots[model.slot()];
         e.steps = e.steps.saturating_add(1);
         e.time_s += dt;
@@ -210,6 +220,7 @@ impl ValidityTally {
 
     /// As [`Self::note`], with the inputs as [`input_id`]s.
     pub fn note_ids(&mut self, model: Model, inputs: &[u8], dt: f64) {
+        self.name_squat(model);
         let e = &mut self.slots[model.slot()];
         e.steps = e.steps.saturating_add(1);
         e.time_s += dt;
@@ -217,8 +228,19 @@ impl ValidityTally {
             e.add_input(id);
         }
     }
+    fn name_squat(&mut self, model: Model) {
+        if let Model::Squat(f) = model
+            && self.squat.is_none()
+        {
+            self.squat = Some(f);
+        }
+    }
+
     pub fn get(&self, model: Model) -> Exceedance {
-        self.slots[model.slot()]
+        match model {
+            Model::Squat(f) if self.squat != Some(f) => Exceedance::default(),
+            _ => self.slots[model.slot()],
+        }
     }
     /// The models with at least one exceedance, in a fixed order.
     pub fn exceeded(&self) -> impl Iterator<Item = (Model, Exceedance)> + '_ {
@@ -229,6 +251,9 @@ impl ValidityTally {
     }
     /// Add another tally's exceedances to this one.
     pub fn merge(&mut self, other: &ValidityTally) {
+        if self.squat.is_none() {
+            self.squat = other.squat;
+        }
         for (e, o) in self.slots.iter_mut().zip(&other.slots) {
             e.steps = e.steps.saturating_add(o.steps);
             e.time_s += o.time_s;
@@ -248,9 +273,18 @@ mod tests {
 
     #[test]
     fn every_model_has_its_own_slot() {
-        for (i, m) in Model::ALL.iter().enumerate() {
-            assert_eq!(m.slot(), i, "{}", m.name());
+        // One slot per model, the squat formulas sharing one; each slot reports its model.
+        let mut t = ValidityTally::default();
+        for m in Model::ALL {
+            if !matches!(m, Model::Squat(f) if f != Formula::Huuska) {
+                t.note(m, &["h_over_t"], 1.0);
+            }
         }
+        let seen: Vec<Model> = t.exceeded().map(|(m, _)| m).collect();
+        assert_eq!(seen.len(), TALLY_SLOTS);
+        assert!(seen.contains(&Model::Squat(Formula::Huuska)));
+        assert!(seen.iter().all(|m| t.get(*m).steps == 1));
+        assert_eq!(t.get(Model::Squat(Formula::Barrass2004)).steps, 0);
     }
 
     #[test]
