@@ -446,17 +446,7 @@ pub fn bank_cmd(a: BankArgs) -> Result<()> {
     let depth = a.h_over_t * ship.draught;
     let bank = |side: Side, d: f64| {
         norrbin::force(
-            &norrbin::Input {
-                speed_m_s: speed,
-                lpp_m: ship.lpp,
-                beam_m: ship.beam,
-                draught_m: ship.draught,
-                volume_m3: ship.displacement,
-                depth_m: depth,
-                distance_to_toe_m: d,
-                slope: a.slope,
-                side,
-            },
+            &norrbin::Input::for_ship(&ship, speed, depth, d, a.slope, side),
             a.sloped_bank_factors,
             a.validity,
         )

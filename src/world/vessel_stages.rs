@@ -39,17 +39,14 @@ fn forces(v: &mut Vessel, f: &mut Felt, stranded: bool, s: Setting, dt: f64) {
         let mut outside = false;
         for b in f.local.banks.into_iter().flatten() {
             let o = norrbin::force(
-                &norrbin::Input {
-                    speed_m_s: speed,
-                    lpp_m: ship.lpp,
-                    beam_m: ship.beam,
-                    draught_m: ship.draught,
-                    volume_m3: ship.displacement,
-                    depth_m: f.local.depth_m,
-                    distance_to_toe_m: b.distance_to_toe_m,
-                    slope: b.slope,
-                    side: b.side,
-                },
+                &norrbin::Input::for_ship(
+                    ship,
+                    speed,
+                    f.local.depth_m,
+                    b.distance_to_toe_m,
+                    b.slope,
+                    b.side,
+                ),
                 s.models.sloped_bank_factors,
                 s.policy,
             );
@@ -86,6 +83,27 @@ fn first_error(
         .map(|(_, e)| e)
 }
 
+/// f(a[k], b[k], c[k]) for every k, on rayon's threads for [`PARALLEL_MIN_VESSELS`] or more.
+fn sweep<A: Send, B: Send, C: Sync>(
+    a: &mut [A],
+    b: &mut [B],
+    c: &[C],
+    f: impl Fn(&mut A, &mut B, &C) + Sync + Send,
+) {
+    if a.len() >= PARALLEL_MIN_VESSELS {
+        a.par_iter_mut()
+            .zip(b.par_iter_mut())
+            .zip(c.par_iter())
+            .with_min_len(PARALLEL_CHUNK)
+            .for_each(|((a, b), c)| f(a, b, c));
+    } else {
+        a.iter_mut()
+            .zip(b.iter_mut())
+            .zip(c)
+            .for_each(|((a, b), c)| f(a, b, c));
+    }
+}
+
 impl World {
     fn setting(&self) -> Setting {
         Setting {
@@ -99,41 +117,20 @@ impl World {
     /// counted outside validity boxes (0 while setting up).
     pub fn per_vessel(&mut self, dt: f64) {
         let s = self.setting();
-        let work = |((v, f), st): ((&mut Vessel, &mut Felt), &bool)| forces(v, f, *st, s, dt);
-        if self.vessels.len() >= PARALLEL_MIN_VESSELS {
-            self.vessels
-                .par_iter_mut()
-                .zip(self.felt.par_iter_mut())
-                .zip(self.stranded.par_iter())
-                .with_min_len(PARALLEL_CHUNK)
-                .for_each(work);
-        } else {
-            self.vessels
-                .iter_mut()
-                .zip(self.felt.iter_mut())
-                .zip(&self.stranded)
-                .for_each(work);
-        }
+        sweep(
+            &mut self.vessels,
+            &mut self.felt,
+            &self.stranded,
+            |v, f, st| forces(v, f, *st, s, dt),
+        );
     }
 
     /// Stage 5: the helmsmen's orders.
     pub fn helm(&mut self) {
         let dt = self.dt;
-        let work = |((h, v), f): ((&mut Helm, &mut Vessel), &Felt)| h.orders(v, f, dt);
-        if self.vessels.len() >= PARALLEL_MIN_VESSELS {
-            self.helms
-                .par_iter_mut()
-                .zip(self.vessels.par_iter_mut())
-                .zip(self.felt.par_iter())
-                .with_min_len(PARALLEL_CHUNK)
-                .for_each(work);
-        } else {
-            self.helms
-                .iter_mut()
-                .zip(self.vessels.iter_mut())
-                .zip(&self.felt)
-                .for_each(work);
-        }
+        sweep(&mut self.helms, &mut self.vessels, &self.felt, |h, v, f| {
+            h.orders(v, f, dt)
+        });
     }
 
     /// Stage 6: actuators and RK4 for every vessel, interaction forces held. Every vessel

@@ -48,6 +48,31 @@ pub struct Input {
     pub side: Side,
 }
 
+impl Input {
+    /// The input for a ship at `speed_m_s` in water `depth_m` deep, `distance_to_toe_m` from
+    /// a bank of `slope` on its `side`.
+    pub fn for_ship(
+        ship: &crate::ship::Ship,
+        speed_m_s: f64,
+        depth_m: f64,
+        distance_to_toe_m: f64,
+        slope: f64,
+        side: Side,
+    ) -> Input {
+        Input {
+            speed_m_s,
+            lpp_m: ship.lpp,
+            beam_m: ship.beam,
+            draught_m: ship.draught,
+            volume_m3: ship.displacement,
+            depth_m,
+            distance_to_toe_m,
+            slope,
+            side,
+        }
+    }
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Output {
     /// Sway force, N, body axes (positive to starboard).
