@@ -137,28 +137,7 @@ impl World {
     /// steps; the first divergence by vessel order is reported.
     pub fn integrate(&mut self) -> Result<(), Divergence> {
         let (s, dt) = (self.setting(), self.dt);
-        let work = |(v, st): (&mut Vessel, &bool)| advance(v, *st, s, dt);
-        let first = if self.vessels.len() >= PARALLEL_MIN_VESSELS {
-            self.vessels
-                .par_iter_mut()
-                .zip(self.stranded.par_iter())
-                .with_min_len(PARALLEL_CHUNK)
-                .map(work)
-                .enumerate()
-                .filter_map(|(i, r)| r.err().map(|e| (i, e)))
-                .min_by_key(|(i, _)| *i)
-                .map(|(_, e)| e)
-        } else {
-            first_error(
-                self.vessels
-                    .iter_mut()
-                    .zip(&self.stranded)
-                    .map(work)
-                    .enumerate(),
-            )
-        };
-        self.time += dt;
-        first.map_or(Ok(()), Err)
+        self.try_sweep(|v, _, _, st| advance(v, st, s, dt))
     }
 
     /// Stages 4, 5 and 6 in one sweep: each vessel's forces, its helmsman's orders and its
@@ -166,11 +145,22 @@ impl World {
     /// each reads and writes only its own vessel).
     pub fn vessel_stages(&mut self) -> Result<(), Divergence> {
         let (s, dt) = (self.setting(), self.dt);
-        let work = |(((v, f), h), st): (((&mut Vessel, &mut Felt), &mut Helm), &bool)| {
-            forces(v, f, *st, s, dt);
+        self.try_sweep(|v, f, h, st| {
+            forces(v, f, st, s, dt);
             h.orders(v, f, dt);
-            advance(v, *st, s, dt)
-        };
+            advance(v, st, s, dt)
+        })
+    }
+
+    /// `f` for every vessel (with what it felt, its helmsman and whether it is stranded), on
+    /// rayon's threads for a large world; then the clock moves on by a step. The first
+    /// divergence by vessel order is returned, whatever order the threads found them in.
+    fn try_sweep(
+        &mut self,
+        f: impl Fn(&mut Vessel, &mut Felt, &mut Helm, bool) -> Result<(), Divergence> + Sync + Send,
+    ) -> Result<(), Divergence> {
+        let work =
+            |(((v, fe), h), st): (((&mut Vessel, &mut Felt), &mut Helm), &bool)| f(v, fe, h, *st);
         let first = if self.vessels.len() >= PARALLEL_MIN_VESSELS {
             self.vessels
                 .par_iter_mut()
@@ -194,7 +184,7 @@ impl World {
                     .enumerate(),
             )
         };
-        self.time += dt;
+        self.time += self.dt;
         first.map_or(Ok(()), Err)
     }
 }
