@@ -45,7 +45,7 @@ enum Command {
     },
     /// Run an IMO standard manoeuvre with one ship.
     Manoeuvre(ManoeuvreArgs),
-    /// Run a scenario file; with no argument, the bundled default (thesis Fig 4.3).
+    /// Run a scenario file; with no argument, the bundled default (an hour of harbour traffic).
     Run {
         scenario: Option<PathBuf>,
         /// Directory for the time series, figures and summary (default: out/<scenario name>).
