@@ -340,3 +340,75 @@ fn the_generated_world_is_the_same_on_1_2_and_4_threads() {
     assert_eq!(one, run(2));
     assert_eq!(one, run(4));
 }
+
+#[test]
+fn a_vessel_that_would_enter_on_a_bank_is_refused_and_nothing_is_written() {
+    // A 20 m channel between quay walls for a 26 m beam: the ship's side is on the wall where
+    // it would enter.
+    let dir = std::env::temp_dir().join(format!("narrows-narrow-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(
+        dir.join("narrow.toml"),
+        r#"[fairway]
+name = "narrow"
+
+[[node]]
+id = "a"
+kind = "entrance"
+x_m = 0.0
+y_m = 0.0
+
+[[node]]
+id = "b"
+kind = "berth"
+x_m = 3000.0
+y_m = 0.0
+
+[[leg]]
+id = "cut"
+from = "a"
+to = "b"
+bottom_width_m = 20.0
+depth_m = 12.0
+bank_left = { kind = "quay" }
+bank_right = { kind = "quay" }
+"#,
+    )
+    .unwrap();
+    let scenario = dir.join("s.toml");
+    std::fs::write(
+        &scenario,
+        r#"[scenario]
+name = "narrow"
+duration_s = 60.0
+[water]
+fairway = "narrow.toml"
+[traffic]
+[[traffic.fleet]]
+ship = "thesis"
+[[traffic.arrivals]]
+at = "a"
+times_s = [0.0]
+to = [{ node = "b" }]
+"#,
+    )
+    .unwrap();
+    let out = dir.join("out");
+    let o = common::narrows(
+        &[
+            "run",
+            scenario.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        Path::new("."),
+    );
+    let err = common::stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("traffic.arrivals[0].at") && err.contains("bank"),
+        "{err}"
+    );
+    assert!(!out.exists(), "nothing written");
+    std::fs::remove_dir_all(&dir).ok();
+}
