@@ -147,6 +147,15 @@ fn bad_traffic_input_names_the_field() {
             hour.replace("duration_s = 3600.0", "duration_s = nan"),
             "scenario.duration_s",
         ),
+        // Every arrival is drawn before the run: 1e12 an hour is refused.
+        (
+            hour.replace("per_hour = 8.0", "per_hour = 1e12"),
+            "traffic.arrivals[0].per_hour",
+        ),
+        (
+            hour.replace("fleet = [\"thesis\"]", "fleet = []"),
+            "traffic.arrivals[1].fleet",
+        ),
         // The KVLCC2 draws 20.8 m: it floats on no leg of the harbour.
         (
             hour.replace(

@@ -100,6 +100,9 @@ fn one() -> f64 {
     1.0
 }
 
+/// The most arrivals a Poisson stream may expect over a run (they are all drawn before it).
+pub const MAX_ARRIVALS: f64 = 1e6;
+
 impl Scenario {
     /// The traffic run of a traffic scenario, checked: every ship loads, every node exists,
     /// every route is joined and deep enough for every ship that may sail it.
@@ -190,9 +193,23 @@ impl Scenario {
             let k = |s: &str| format!("traffic.arrivals[{i}].{s}");
             let at = node(&a.at, k("at"))?;
             let process = match (a.per_hour, &a.times_s) {
-                (Some(r), None) => Process::Poisson {
-                    per_hour: c.positive(&k("per_hour"), r)?,
-                },
+                (Some(r), None) => {
+                    c.positive(&k("per_hour"), r)?;
+                    // Every arrival is drawn before the run: keep their number sane.
+                    let expected = r * duration / 3600.0;
+                    if expected > MAX_ARRIVALS {
+                        return Err(InputError::new(
+                            src,
+                            k("per_hour"),
+                            format!(
+                                "{r} an hour for {duration} s is {expected:.3e} arrivals, more than {MAX_ARRIVALS:.0e}"
+                            ),
+                            "give a rate and duration that make at most a million arrivals",
+                        )
+                        .into());
+                    }
+                    Process::Poisson { per_hour: r }
+                }
                 (None, Some(t)) => {
                     for (j, &x) in t.iter().enumerate() {
                         c.within(&k(&format!("times_s[{j}]")), x, 0.0, f64::MAX)?;
@@ -238,6 +255,15 @@ impl Scenario {
                 None => (0..fleet.len())
                     .map(|j| (j, spec.fleet[j].weight))
                     .collect(),
+                Some(names) if names.is_empty() => {
+                    return Err(InputError::new(
+                        src,
+                        k("fleet"),
+                        "the list of fleet entries is empty",
+                        "name at least one [[traffic.fleet]] entry, or leave fleet out for all of them",
+                    )
+                    .into());
+                }
                 Some(names) => {
                     let mut m = Vec::new();
                     for (j, name) in names.iter().enumerate() {

@@ -88,10 +88,12 @@ pub fn generate(streams: &[Stream], seed: u64, duration_s: f64) -> Vec<Arrival> 
                 let mut t = 0.0;
                 let mut seq = 0;
                 loop {
-                    t += -(1.0 - uniform(&mut rng)).ln() / rate;
-                    if t > duration_s {
+                    let next = t + -(1.0 - uniform(&mut rng)).ln() / rate;
+                    // A gap below the time's resolution would never end the loop.
+                    if next > duration_s || next <= t {
                         break;
                     }
+                    t = next;
                     out.push(draw(t, seq, &mut rng));
                     seq += 1;
                 }

@@ -167,6 +167,14 @@ impl Traffic {
     /// A traffic run: the routes of every stream to every destination are found (an error
     /// names the stream when one cannot be reached), and the arrivals drawn.
     pub fn new(world: World, setup: Setup) -> Result<Traffic, InputError> {
+        if world.next_id != 0 {
+            return Err(InputError::new(
+                &setup.source,
+                "",
+                "a traffic run starts from an empty world (its vessels are its arrivals)",
+                "build the world with no vessels",
+            ));
+        }
         let f = &setup.fairway.fairway;
         let mut tracks = BTreeMap::new();
         for ((at, s), field) in setup.streams.iter().zip(&setup.stream_fields) {
