@@ -162,14 +162,6 @@ pub struct Geometry {
     foreign_pieces: Vec<u32>,
 }
 
-/// The length of a bank piece, m.
-fn piece_length(b: &BankPiece) -> f64 {
-    match b.shape {
-        Shape::Segment { a, b } => dist(a, b),
-        Shape::Arc { r, sweep, .. } => r * sweep,
-    }
-}
-
 #[derive(Debug, Clone, Copy)]
 struct LegSection {
     depth: f64,
@@ -328,24 +320,33 @@ impl Geometry {
             }
             own.push((first, banks.len() as u32 - first));
         }
+        // Each own piece by the middle of its extent along the corridor's axis (unclamped
+        // projections of its outline, an arc's padded by its chords' sagitta), and the
+        // corridor's largest half-extent: every point of a piece then projects within
+        // own_half_m of its middle, which bounds its distance from below.
         let mut own_pieces = Vec::new();
         for (c, &(first, count)) in corridors.iter_mut().zip(&own) {
             let start = own_pieces.len();
+            let mut half = 0.0f64;
             for i in first..first + count {
-                let pl = banks[i as usize].polyline();
-                let mid = pl[pl.len() / 2];
-                let mid = if pl.len() == 2 {
-                    [0.5 * (pl[0][0] + pl[1][0]), 0.5 * (pl[0][1] + pl[1][1])]
-                } else {
-                    mid
+                let piece = &banks[i as usize];
+                let pad = match piece.shape {
+                    Shape::Arc { r, .. } => r * (1.0 - 2.5f64.to_radians().cos()) + 1e-9,
+                    Shape::Segment { .. } => 0.0,
                 };
-                own_pieces.push((c.project2(mid).1, i));
+                let (lo, hi) = piece.polyline().iter().fold(
+                    (f64::INFINITY, f64::NEG_INFINITY),
+                    |(lo, hi), q| {
+                        let t = (q[0] - c.a[0]) * c.d[0] + (q[1] - c.a[1]) * c.d[1];
+                        (lo.min(t), hi.max(t))
+                    },
+                );
+                own_pieces.push((0.5 * (lo + hi), i));
+                half = half.max(0.5 * (hi - lo) + pad);
             }
             own_pieces[start..].sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
             c.own = (start as u32, count);
-            c.own_half_m = (first..first + count)
-                .map(|i| 0.5 * piece_length(&banks[i as usize]))
-                .fold(0.0, f64::max);
+            c.own_half_m = half;
         }
         let bank_bvh = Bvh::from_iter(
             BvhBuildStrategy::default(),

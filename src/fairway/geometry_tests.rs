@@ -25,7 +25,29 @@ fn brute(g: &Geometry, p: [f64; 2], psi: f64) -> [Option<u32>; 2] {
 fn fast_paths_agree_with_brute_force() {
     let text = include_str!("../../fairways/harbour/fairway.geojson");
     let f = super::super::geojson_file::parse(text, "harbour.geojson").unwrap();
-    let g = Geometry::new(&f);
+    agree_with_brute_force(&f, [-9500.0, -3500.0], [11_000.0, 6000.0]);
+    // The Kiel Canal: bends, passing places, short corridors with end caps at junctions.
+    let text = include_str!("../../fairways/kiel-canal/fairway.toml");
+    let f = super::super::toml_file::parse(text, "kiel.toml").unwrap();
+    let (lo, hi) = f.nodes.iter().fold(
+        ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]),
+        |(lo, hi), n| {
+            (
+                [lo[0].min(n.position[0]), lo[1].min(n.position[1])],
+                [hi[0].max(n.position[0]), hi[1].max(n.position[1])],
+            )
+        },
+    );
+    agree_with_brute_force(
+        &f,
+        [lo[0] - 300.0, lo[1] - 300.0],
+        [hi[0] - lo[0] + 600.0, hi[1] - lo[1] + 600.0],
+    );
+}
+
+/// Random jumps and walks over the box from `origin` of `size`, m.
+fn agree_with_brute_force(f: &super::super::Fairway, origin: [f64; 2], size: [f64; 2]) {
+    let g = Geometry::new(f);
     let mut x = 0x2545_f491_4f6c_dd1du64;
     let mut rnd = || {
         x ^= x << 13;
@@ -40,7 +62,7 @@ fn fast_paths_agree_with_brute_force() {
         // Jumps to a random point now and then, else a walk of 30 m steps (so that the
         // hint is usually the right corridor).
         if k % 50 == 0 {
-            p = [-9500.0 + 11_000.0 * rnd(), -3500.0 + 6000.0 * rnd()];
+            p = [origin[0] + size[0] * rnd(), origin[1] + size[1] * rnd()];
         } else {
             p = [p[0] + 30.0 * psi.cos(), p[1] + 30.0 * psi.sin()];
         }
