@@ -45,8 +45,37 @@ pub fn touching(a: &Hull, b: &Hull) -> bool {
         )
     };
     let (pa, pb) = (pose(a), pose(b));
-    query::intersection_test(&pa, &outline(a.lpp, a.beam), &pb, &outline(b.lpp, b.beam))
-        .is_ok_and(|r| r.intersecting)
+    with_outline(a, |oa| {
+        with_outline(b, |ob| {
+            query::intersection_test(&pa, oa, &pb, ob).is_ok_and(|r| r.intersecting)
+        })
+    })
+}
+
+/// Outlines by (length, beam) bits.
+type OutlineCache = Vec<((u64, u64), std::rc::Rc<ConvexPolygon>)>;
+
+thread_local! {
+    /// The outlines built so far on this thread: a run has a few ship types, so a close
+    /// pair's test allocates nothing once each type has been seen.
+    static OUTLINES: std::cell::RefCell<OutlineCache> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// `f` with the outline of hull `h` (built once per ship type and thread).
+fn with_outline<R>(h: &Hull, f: impl FnOnce(&ConvexPolygon) -> R) -> R {
+    let key = (h.lpp.to_bits(), h.beam.to_bits());
+    let shape = OUTLINES.with(|cache| {
+        let mut cache = cache.borrow_mut();
+        match cache.iter().find(|(k, _)| *k == key) {
+            Some((_, o)) => o.clone(),
+            None => {
+                let o = std::rc::Rc::new(outline(h.lpp, h.beam));
+                cache.push((key, o.clone()));
+                o
+            }
+        }
+    });
+    f(&shape)
 }
 
 #[cfg(test)]
