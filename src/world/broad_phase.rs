@@ -89,13 +89,20 @@ impl BroadPhase {
         if n < 2 {
             return;
         }
-        if self.bvh.leaf_count() as usize != n {
-            // The first step (or a changed fleet): build from scratch.
+        let old = self.bvh.leaf_count() as usize;
+        if old == 0 {
+            // The first step: build from scratch.
             self.bvh = Bvh::from_iter(
                 BvhBuildStrategy::default(),
                 self.boxes.iter().copied().enumerate(),
             );
         } else {
+            // One leaf per world index: when vessels have left, the surplus leaves (the last
+            // indices) go; when vessels have entered, the missing ones are inserted; every
+            // leaf then gets the box of the vessel now at its index.
+            for i in n..old {
+                self.bvh.remove(i as u32);
+            }
             for (i, b) in self.boxes.iter().enumerate() {
                 self.bvh.insert_or_update_partially(*b, i as u32, 0.0);
             }
@@ -235,9 +242,17 @@ mod tests {
                 .collect();
             let mut bp = BroadPhase::default();
             for step in 0..30 {
-                // Vessels leave now and then (the tree is built anew).
+                // Vessels leave and enter now and then.
                 if step % 10 == 9 {
                     ships.pop();
+                }
+                if step % 7 == 6 {
+                    let l = 60.0 + 240.0 * rng.next();
+                    ships.push((
+                        [rng.next() * extent, rng.next() * extent],
+                        rng.next() * 6.3,
+                        l,
+                    ));
                 }
                 let boxes: Vec<Aabb> = ships
                     .iter()
