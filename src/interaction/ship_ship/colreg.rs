@@ -50,23 +50,44 @@ pub fn relative_bearing_deg(own: &Hull, other: &Hull) -> f64 {
     crate::units::wrap_pi(bearing - own.psi).to_degrees()
 }
 
-/// The DNV class of a pair (symmetric in the two ships).
+/// The DNV class of a pair (symmetric in the two ships). The sectors are tested on the
+/// cosines and sines of the two relative bearings (dot products with each ship's heading and
+/// beam, one square root), not on the angles: the same sectors, without an arctangent.
 pub fn classify(a: &Hull, b: &Hull) -> Encounter {
-    let beta = relative_bearing_deg(a, b);
-    let alpha = relative_bearing_deg(b, a);
-    let astern = |x: f64| x.abs() > ABAFT_BEAM_DEG;
-    if (astern(beta) && alpha.abs() <= OVERTAKING_ASPECT_DEG)
-        || (astern(alpha) && beta.abs() <= OVERTAKING_ASPECT_DEG)
-    {
+    let (dx, dy) = (b.x - a.x, b.y - a.y);
+    let d = (dx * dx + dy * dy).sqrt();
+    if d == 0.0 {
+        return Encounter::None;
+    }
+    let dot = |p: (f64, f64), q: (f64, f64)| p.0 * q.0 + p.1 * q.1;
+    // beta: b seen from a; alpha: a seen from b. (cos, sin), sin positive to starboard.
+    let beta = (
+        dot((dx, dy), a.forward()) / d,
+        dot((dx, dy), a.starboard()) / d,
+    );
+    let alpha = (
+        dot((-dx, -dy), b.forward()) / d,
+        dot((-dx, -dy), b.starboard()) / d,
+    );
+    let (c_abaft, c_aspect, c_head, c_cross) = (
+        ABAFT_BEAM_DEG.to_radians().cos(),
+        OVERTAKING_ASPECT_DEG.to_radians().cos(),
+        HEAD_ON_DEG.to_radians().cos(),
+        CROSSING_ASPECT_DEG.to_radians().cos(),
+    );
+    // More than 22.5 deg abaft the beam: |x| > 112.5 deg.
+    let astern = |x: (f64, f64)| x.0 < c_abaft;
+    if (astern(beta) && alpha.0 >= c_aspect) || (astern(alpha) && beta.0 >= c_aspect) {
         return Encounter::Overtaking;
     }
-    if beta.abs() <= HEAD_ON_DEG && alpha.abs() <= HEAD_ON_DEG {
+    if beta.0 >= c_head && alpha.0 >= c_head {
         return Encounter::HeadOn;
     }
-    // The other on a ship's starboard bow or beam (0, 112.5) with the ship on the other's
-    // port side or just to starboard of its bow: crossing; and the mirror.
-    let crossing = |own: f64, seen: f64| {
-        own > 0.0 && own < ABAFT_BEAM_DEG && seen > -ABAFT_BEAM_DEG && seen <= CROSSING_ASPECT_DEG
+    // The other on a ship's starboard bow or beam, (0, 112.5) deg, with the ship seen from
+    // the other in (-112.5, 5] deg (its port side, or just to starboard of its bow): crossing;
+    // and the mirror.
+    let crossing = |own: (f64, f64), seen: (f64, f64)| {
+        own.1 > 0.0 && own.0 > c_abaft && seen.0 > c_abaft && (seen.1 <= 0.0 || seen.0 >= c_cross)
     };
     if crossing(beta, alpha) || crossing(alpha, beta) {
         return Encounter::Crossing;
@@ -80,6 +101,47 @@ mod tests {
 
     fn hull(x: f64, y: f64, psi_deg: f64) -> Hull {
         Hull::new(x, y, psi_deg.to_radians(), 1.0, 100.0, 20.0, 8.0, 10.0)
+    }
+
+    /// The sector tests on cosines agree with the same sectors on the angles.
+    #[test]
+    fn cosine_sectors_are_the_angle_sectors() {
+        let by_angle = |a: &Hull, b: &Hull| {
+            let beta = relative_bearing_deg(a, b);
+            let alpha = relative_bearing_deg(b, a);
+            let astern = |x: f64| x.abs() > ABAFT_BEAM_DEG;
+            if (astern(beta) && alpha.abs() <= OVERTAKING_ASPECT_DEG)
+                || (astern(alpha) && beta.abs() <= OVERTAKING_ASPECT_DEG)
+            {
+                return Encounter::Overtaking;
+            }
+            if beta.abs() <= HEAD_ON_DEG && alpha.abs() <= HEAD_ON_DEG {
+                return Encounter::HeadOn;
+            }
+            let crossing = |own: f64, seen: f64| {
+                own > 0.0
+                    && own < ABAFT_BEAM_DEG
+                    && seen > -ABAFT_BEAM_DEG
+                    && seen <= CROSSING_ASPECT_DEG
+            };
+            if crossing(beta, alpha) || crossing(alpha, beta) {
+                return Encounter::Crossing;
+            }
+            Encounter::None
+        };
+        let own = hull(0.0, 0.0, 17.0);
+        let mut n = [0; 4];
+        // Angles off the sector edges by at least 0.1 deg (on an edge, rounding decides).
+        for bearing in (0..360).map(|k| k as f64 + 0.37) {
+            for heading in (0..36).map(|k| 10.0 * k as f64 + 0.53) {
+                let r = bearing.to_radians();
+                let other = hull(800.0 * r.cos(), 800.0 * r.sin(), heading);
+                let c = classify(&own, &other);
+                assert_eq!(c, by_angle(&own, &other), "{bearing} {heading}");
+                n[c as usize] += 1;
+            }
+        }
+        assert!(n.iter().all(|k| *k > 0), "{n:?}");
     }
 
     #[test]
@@ -115,10 +177,10 @@ mod tests {
             Encounter::None
         );
         // A mirror image keeps the class.
-        let m = |h: Hull| Hull {
-            y: -h.y,
-            psi: -h.psi,
-            ..h
+        let m = |h: Hull| {
+            Hull::new(
+                h.x, -h.y, -h.psi, h.speed, h.lpp, h.beam, h.draught, h.depth,
+            )
         };
         for other in [
             hull(200.0, 500.0, 270.0),
