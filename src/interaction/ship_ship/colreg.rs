@@ -38,11 +38,17 @@ impl Encounter {
     }
 }
 
-const OVERTAKING_ASPECT_DEG: f64 = 67.5;
-const HEAD_ON_DEG: f64 = 5.0;
-const CROSSING_ASPECT_DEG: f64 = 5.0;
+pub const OVERTAKING_ASPECT_DEG: f64 = 67.5;
+pub const HEAD_ON_DEG: f64 = 5.0;
+pub const CROSSING_ASPECT_DEG: f64 = 5.0;
 /// 22.5 deg abaft the beam.
-const ABAFT_BEAM_DEG: f64 = 112.5;
+pub const ABAFT_BEAM_DEG: f64 = 112.5;
+
+/// The sectors' cosines (written out: `cos` is not a const fn; a test checks them).
+const COS_ABAFT: f64 = -0.382_683_432_365_089_8; // cos 112.5 deg
+const COS_ASPECT: f64 = 0.382_683_432_365_089_8; // cos 67.5 deg
+const COS_HEAD_ON: f64 = 0.996_194_698_091_745_5; // cos 5 deg
+const COS_CROSSING: f64 = 0.996_194_698_091_745_5; // cos 5 deg
 
 /// The relative bearing of `other` from `own`, deg in (-180, 180] (positive to starboard).
 pub fn relative_bearing_deg(own: &Hull, other: &Hull) -> f64 {
@@ -69,12 +75,7 @@ pub fn classify(a: &Hull, b: &Hull) -> Encounter {
         dot((-dx, -dy), b.forward()) / d,
         dot((-dx, -dy), b.starboard()) / d,
     );
-    let (c_abaft, c_aspect, c_head, c_cross) = (
-        ABAFT_BEAM_DEG.to_radians().cos(),
-        OVERTAKING_ASPECT_DEG.to_radians().cos(),
-        HEAD_ON_DEG.to_radians().cos(),
-        CROSSING_ASPECT_DEG.to_radians().cos(),
-    );
+    let (c_abaft, c_aspect, c_head, c_cross) = (COS_ABAFT, COS_ASPECT, COS_HEAD_ON, COS_CROSSING);
     // More than 22.5 deg abaft the beam: |x| > 112.5 deg.
     let astern = |x: (f64, f64)| x.0 < c_abaft;
     if (astern(beta) && alpha.0 >= c_aspect) || (astern(alpha) && beta.0 >= c_aspect) {
@@ -106,6 +107,14 @@ mod tests {
     /// The sector tests on cosines agree with the same sectors on the angles.
     #[test]
     fn cosine_sectors_are_the_angle_sectors() {
+        for (c, deg) in [
+            (COS_ABAFT, ABAFT_BEAM_DEG),
+            (COS_ASPECT, OVERTAKING_ASPECT_DEG),
+            (COS_HEAD_ON, HEAD_ON_DEG),
+            (COS_CROSSING, CROSSING_ASPECT_DEG),
+        ] {
+            assert!((c - deg.to_radians().cos()).abs() < 1e-15, "{deg}");
+        }
         let by_angle = |a: &Hull, b: &Hull| {
             let beta = relative_bearing_deg(a, b);
             let alpha = relative_bearing_deg(b, a);
