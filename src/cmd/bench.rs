@@ -119,13 +119,5 @@ pub fn bench_cmd(cmd: BenchCmd) -> anyhow::Result<()> {
         100.0 * c.crossing as f64 / total,
         100.0 * c.out_of_range as f64 / total
     );
-    let d = c.dnv;
-    println!(
-        "by DNV sector: {:.0} % head-on, {:.0} % overtaking, {:.0} % crossing, {:.0} % none",
-        100.0 * d.head_on as f64 / total,
-        100.0 * d.overtaking as f64 / total,
-        100.0 * d.crossing as f64 / total,
-        100.0 * d.none as f64 / total
-    );
     Ok(())
 }

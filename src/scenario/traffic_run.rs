@@ -248,11 +248,6 @@ pub fn summary_text(run: &TrafficRun) -> String {
         "pair-steps: {} encounter, {} overtaking (Varyani forces); {} crossing, {} out of range (no force)",
         p.encounter, p.overtaking, p.crossing, p.out_of_range
     );
-    let _ = writeln!(
-        s,
-        "pair-steps by DNV sector: {} head-on, {} overtaking, {} crossing, {} none",
-        p.dnv.head_on, p.dnv.overtaking, p.dnv.crossing, p.dnv.none
-    );
     for (m, e) in t.validity().exceeded() {
         let _ = writeln!(
             s,

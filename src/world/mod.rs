@@ -126,17 +126,6 @@ pub struct PairCounts {
     pub crossing: u64,
     /// Parallel but beyond the models' reach (stagger or separation), no force.
     pub out_of_range: u64,
-    /// The same pair-steps by DNV's encounter sectors.
-    pub dnv: EncounterCounts,
-}
-
-/// Pair-steps by DNV encounter class ([`ship_ship::colreg`]).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
-pub struct EncounterCounts {
-    pub head_on: u64,
-    pub overtaking: u64,
-    pub crossing: u64,
-    pub none: u64,
 }
 
 /// A world of vessels in one waterway.

@@ -6,7 +6,6 @@ use rayon::prelude::*;
 
 use super::{Felt, World, map_indexed};
 use crate::interaction::Models;
-use crate::interaction::ship_ship::colreg::{self, Encounter};
 use crate::interaction::ship_ship::{self, Kind, ShipShipModel};
 use crate::interaction::squat::{Section, barrass};
 use crate::ship::Vessel;
@@ -50,10 +49,8 @@ pub fn ahead_of(own: &ship_ship::Hull, other: &ship_ship::Hull) -> Option<Ahead>
 pub struct PairEffect {
     /// Section area added to [vessel i, vessel j]'s cross-section, m^2.
     pub area: [f64; 2],
-    /// The pair's class by its headings (which force model applies).
+    /// The pair's class by its headings.
     pub kind: Kind,
-    /// The pair's encounter class by DNV's sectors (for the statistics).
-    pub encounter: Encounter,
     pub pair: Option<ship_ship::Pair>,
 }
 
@@ -169,44 +166,28 @@ impl World {
                 .enumerate()
                 .for_each(work);
         }
-        // The pair classes, counted (integers: the same sums in any order): by force model
-        // (slots 0-3), and by DNV's sectors (slots 4-7, in `Encounter` order).
-        let class = |o: &PairEffect| {
-            let mut k = [0u64; 8];
-            k[match (o.pair, o.kind) {
-                (Some(p), _) if p.kind == Kind::Overtaking => 1,
-                (Some(_), _) => 0,
-                (None, Kind::Crossing) => 2,
-                (None, _) => 3,
-            }] = 1;
-            k[4 + o.encounter as usize] = 1;
-            k
+        // The pair classes, counted (integers: the same sums in any order).
+        let class = |o: &PairEffect| match (o.pair, o.kind) {
+            (Some(p), _) if p.kind == Kind::Overtaking => [0, 1, 0, 0],
+            (Some(_), _) => [1, 0, 0, 0],
+            (None, Kind::Crossing) => [0, 0, 1, 0],
+            (None, _) => [0, 0, 0, 1],
         };
-        let add = |mut a: [u64; 8], b: [u64; 8]| {
-            for (x, y) in a.iter_mut().zip(b) {
-                *x += y;
-            }
-            a
-        };
+        let add = |a: [u64; 4], b: [u64; 4]| [a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3]];
         let k = if self.pair_out.len() >= PARALLEL_MIN_VESSELS {
             self.pair_out
                 .par_iter()
                 .with_min_len(PARALLEL_CHUNK)
                 .map(class)
-                .reduce(|| [0; 8], add)
+                .reduce(|| [0; 4], add)
         } else {
-            self.pair_out.iter().map(class).fold([0; 8], add)
+            self.pair_out.iter().map(class).fold([0; 4], add)
         };
         let c = &mut self.pair_counts;
         c.encounter += k[0];
         c.overtaking += k[1];
         c.crossing += k[2];
         c.out_of_range += k[3];
-        let d = &mut c.dnv;
-        d.head_on += k[4];
-        d.overtaking += k[5];
-        d.crossing += k[6];
-        d.none += k[7];
     }
 }
 
@@ -239,7 +220,6 @@ fn pair_effect(
     PairEffect {
         area: [area(a, b, i), area(b, a, j)],
         kind: ship_ship::classify(a, b),
-        encounter: colreg::classify(a, b),
         pair: match models.ship_ship {
             ShipShipModel::None => None,
             ShipShipModel::Varyani => ship_ship::varyani(a, b, &models.varyani, policy),
