@@ -1,6 +1,8 @@
 //! Determinism across thread counts: a world of 80 vessels (above the parallel threshold) gives
 //! byte-identical time series on 1, 2 and 4 threads.
 
+mod common;
+
 use std::path::Path;
 
 use narrows::scenario::Scenario;
@@ -30,11 +32,7 @@ fn same_bytes_on_1_2_and_4_threads() {
     let scenario = Scenario::parse(&text, "fleet.toml", Path::new(".")).unwrap();
     assert!(scenario.file.vessels.len() >= PARALLEL_MIN_VESSELS);
     let run = |threads: usize| {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap();
-        pool.install(|| {
+        common::on_threads(threads, || {
             let runs = scenario.run_vessels().unwrap();
             let series: Vec<String> = runs[0].series.iter().map(|s| s.csv()).collect();
             let pairs = runs[0].world.broad.pairs.len();

@@ -3,7 +3,7 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use narrows::error::Error;
 use narrows::scenario::Scenario;
@@ -30,13 +30,7 @@ fn shortened(seconds: f64) -> String {
 #[test]
 fn same_traffic_on_one_and_two_threads_and_for_the_same_seed() {
     let s = harbour(&shortened(900.0)).unwrap();
-    let run = |threads: usize| {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap();
-        pool.install(|| s.run_traffic().unwrap())
-    };
+    let run = |threads: usize| common::on_threads(threads, || s.run_traffic().unwrap());
     let (a, b) = (run(1), run(2));
     assert!(a.traffic.transits.iter().any(|t| t.entered_s.is_some()));
     assert_eq!(a.tracks_csv, b.tracks_csv);
@@ -186,15 +180,7 @@ fn the_cli_runs_traffic_and_refuses_bad_input_with_exit_2() {
     )
     .unwrap();
     let out = dir.join("out");
-    let o = common::narrows(
-        &[
-            "run",
-            scenario.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-        ],
-        Path::new("."),
-    );
+    let o = common::run_to(&scenario, &out);
     assert!(o.status.success(), "{}", common::stderr(&o));
     let text = common::stdout(&o);
     assert!(
@@ -213,15 +199,7 @@ fn the_cli_runs_traffic_and_refuses_bad_input_with_exit_2() {
     )
     .unwrap();
     let out2 = dir.join("out2");
-    let o = common::narrows(
-        &[
-            "run",
-            bad.to_str().unwrap(),
-            "--out",
-            out2.to_str().unwrap(),
-        ],
-        Path::new("."),
-    );
+    let o = common::run_to(&bad, &out2);
     assert_eq!(o.status.code(), Some(2));
     assert!(common::stderr(&o).contains("traffic.arrivals[0].at"));
     assert!(!out2.exists(), "nothing written");
@@ -327,11 +305,7 @@ fn the_generated_world_is_the_same_on_1_2_and_4_threads() {
     // overlapped ones (sense with the broad phase, the pair lists with the pairs, the log
     // with the pair tests) run on rayon's threads at this size.
     let run = |threads: usize| {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap();
-        pool.install(|| {
+        common::on_threads(threads, || {
             let mut w = narrows::traffic::bench::world(300).unwrap();
             for _ in 0..300 {
                 w.step().unwrap();
@@ -403,15 +377,7 @@ to = [{ node = "b" }]
     )
     .unwrap();
     let out = dir.join("out");
-    let o = common::narrows(
-        &[
-            "run",
-            scenario.to_str().unwrap(),
-            "--out",
-            out.to_str().unwrap(),
-        ],
-        Path::new("."),
-    );
+    let o = common::run_to(&scenario, &out);
     let err = common::stderr(&o);
     assert_eq!(o.status.code(), Some(2), "{err}");
     assert!(

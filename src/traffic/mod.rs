@@ -32,7 +32,7 @@ use crate::helm::{Helm, neutral_rudder};
 use crate::ship::{ModelOptions, Ship, Vessel, Water};
 use crate::units::kn_to_ms;
 use crate::validity::ValidityTally;
-use crate::water::{FairwayWater, Waterway};
+use crate::water::FairwayWater;
 use crate::world::World;
 
 pub use arrivals::{Arrival, Process, Stream};
@@ -405,18 +405,8 @@ impl Traffic {
         t
     }
 
-    /// How many arrivals are queued at their entries.
-    pub fn queued(&self) -> usize {
-        self.waiting.iter().map(VecDeque::len).sum()
-    }
-
     /// The transit of the vessel with world id `id`.
     pub fn transit_of(&self, id: usize) -> &Transit {
         &self.transits[self.arrival_of[id]]
-    }
-
-    /// The waterway the traffic sails.
-    pub fn waterway(&self) -> &Waterway {
-        &self.world.waterway
     }
 }
