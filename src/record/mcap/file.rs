@@ -4,7 +4,7 @@
 //! Why not `mcap::Writer`: it frames and compresses one message at a time on one thread, about
 //! 0.4 us a message; at 10,000 vessels a sample is 10,000 state messages, 4 ms serial, four
 //! fifths of the recording budget. Here a sample's messages are framed in parallel by the
-//! recorder ([`frame_message`]), appended in the world's order, and each full chunk's message
+//! recorder ([`frame_message`]), appended in the world's order, and each chunk's message
 //! indexes, CRC and zstd frame are made on the rayon pool. The bytes depend only on the
 //! messages, never on the threads. The layout is the MCAP spec's: magic, header, the data
 //! section (schemas and channels as they are added, metadata, chunks each followed by its
@@ -17,7 +17,7 @@ use std::io::{Cursor, Write};
 
 use binrw::BinWrite;
 use mcap::records::{
-    Channel, ChunkHeader, ChunkIndex, DataEnd, Footer, Header, Metadata, MetadataIndex, Statistics,
+    Channel, ChunkHeader, DataEnd, Footer, Header, Metadata, MetadataIndex, Statistics,
     SummaryOffset, op,
 };
 use rayon::prelude::*;
@@ -97,13 +97,44 @@ struct Pending {
 /// A compressed chunk and its message indexes, ready to be written.
 struct Piece {
     chunk: Vec<u8>,
-    /// The message index records, laid end to end, and each channel's offset among them.
+    /// The message index records, laid end to end.
     indexes: Vec<u8>,
-    index_offsets: Vec<(u16, u64)>,
+    /// The chunk index's `message_index_offsets` map as it is written (u16 channel, u64
+    /// offset), the offsets from the start of `indexes` until the piece is placed.
+    index_map: Vec<u8>,
     start_ns: u64,
     end_ns: u64,
     compressed: u64,
     uncompressed: u64,
+}
+
+/// A chunk index record ([`ChunkIndex`]'s layout, checked against the crate's: test) of a
+/// chunk written at `chunk_start`, its message indexes right after it: the map's offsets are
+/// moved from the piece's own to the file's. Written by hand, in place of the crate's
+/// `BTreeMap`, because a chunk of a sample of 10,000 vessels indexes 3,000 channels; made
+/// when the chunk is written, so that the file keeps each chunk's index as bytes until the
+/// summary.
+fn chunk_index(p: &Piece, chunk_start: u64) -> Vec<u8> {
+    let index_start = chunk_start + p.chunk.len() as u64;
+    let mut r = Vec::with_capacity(100 + p.index_map.len());
+    r.push(op::CHUNK_INDEX);
+    r.extend_from_slice(&[0; 8]);
+    for v in [p.start_ns, p.end_ns, chunk_start, p.chunk.len() as u64] {
+        r.extend_from_slice(&v.to_le_bytes());
+    }
+    r.extend_from_slice(&(p.index_map.len() as u32).to_le_bytes());
+    for e in p.index_map.chunks_exact(10) {
+        let off = u64::from_le_bytes(e[2..].try_into().expect("8 bytes"));
+        r.extend_from_slice(&e[..2]);
+        r.extend_from_slice(&(index_start + off).to_le_bytes());
+    }
+    r.extend_from_slice(&(p.indexes.len() as u64).to_le_bytes());
+    string(&mut r, "zstd");
+    r.extend_from_slice(&p.compressed.to_le_bytes());
+    r.extend_from_slice(&p.uncompressed.to_le_bytes());
+    let len = (r.len() - 9) as u64;
+    r[1..9].copy_from_slice(&len.to_le_bytes());
+    r
 }
 
 /// Append a message index record: the layout of `mcap::records::MessageIndex` (opcode, length,
@@ -125,29 +156,99 @@ fn message_index(
     }
 }
 
-/// Make a chunk of the records `bytes` holding `messages` (offsets from `base`).
-fn make_piece(bytes: &[u8], messages: &[(u16, u64, u32)], base: u32, level: i32) -> Piece {
-    let compressed = zstd::bulk::compress(bytes, level).expect("zstd compresses a buffer");
+thread_local! {
+    /// Each thread's zstd context, kept from chunk to chunk (its tables are allocated once).
+    static ZSTD: std::cell::RefCell<zstd::zstd_safe::CCtx<'static>> =
+        std::cell::RefCell::new(zstd::zstd_safe::CCtx::create());
+}
+
+/// Append `parts` to `out` as one zstd frame at `level`, streamed part by part (the parts are
+/// never joined: the chunk's records are read once, by the compressor). Returns the
+/// compressed size.
+fn compress_parts<'a>(
+    out: &mut Vec<u8>,
+    parts: impl Iterator<Item = &'a [u8]>,
+    len: usize,
+    level: i32,
+) -> std::io::Result<usize> {
+    use zstd::zstd_safe::{CParameter, InBuffer, OutBuffer, ResetDirective, zstd_sys};
+    let fail =
+        |e: usize| std::io::Error::other(format!("zstd: {}", zstd::zstd_safe::get_error_name(e)));
+    ZSTD.with_borrow_mut(|z| {
+        z.reset(ResetDirective::SessionOnly).map_err(fail)?;
+        z.set_parameter(CParameter::CompressionLevel(level))
+            .map_err(fail)?;
+        z.set_pledged_src_size(Some(len as u64)).map_err(fail)?;
+        let start = out.len();
+        out.reserve(zstd::zstd_safe::compress_bound(len));
+        let mut dst = OutBuffer::around_pos(out, start);
+        for part in parts {
+            let mut src = InBuffer::around(part);
+            while src.pos() < part.len() {
+                z.compress_stream2(
+                    &mut dst,
+                    &mut src,
+                    zstd_sys::ZSTD_EndDirective::ZSTD_e_continue,
+                )
+                .map_err(fail)?;
+            }
+        }
+        let mut none = InBuffer::around(&[]);
+        while z
+            .compress_stream2(&mut dst, &mut none, zstd_sys::ZSTD_EndDirective::ZSTD_e_end)
+            .map_err(fail)?
+            > 0
+        {}
+        let end = dst.pos();
+        Ok(end - start)
+    })
+}
+
+/// Make a chunk of `segments`, laid end to end: its records compressed, its CRC, and a message
+/// index per channel with the chunk index's map of them.
+fn make_piece(segments: &[Segment], level: i32) -> std::io::Result<Piece> {
+    let parts = || {
+        segments
+            .iter()
+            .flat_map(|s| std::iter::once(&s.bytes).chain(&s.more))
+            .map(Vec::as_slice)
+    };
+    let len: usize = segments.iter().map(Segment::len).sum();
+    let mut crc = crc32fast::Hasher::new();
+    parts().for_each(|p| crc.update(p));
+    // Each message with its offset in the chunk's records.
+    let mut messages = Vec::with_capacity(segments.iter().map(|s| s.messages.len()).sum());
+    let mut base = 0u32;
+    for s in segments {
+        messages.extend(s.messages.iter().map(|&(c, t, o)| (c, t, o + base)));
+        base += s.len() as u32;
+    }
     let (start_ns, end_ns) = messages
         .iter()
         .fold((u64::MAX, 0), |(a, b), m| (a.min(m.1), b.max(m.1)));
+    // The header with the CRC and compressed size to come (patched in below).
     let header = ChunkHeader {
         message_start_time: start_ns,
         message_end_time: end_ns,
-        uncompressed_size: bytes.len() as u64,
-        uncompressed_crc: crc32fast::hash(bytes),
+        uncompressed_size: len as u64,
+        uncompressed_crc: 0,
         compression: "zstd".to_string(),
-        compressed_size: compressed.len() as u64,
+        compressed_size: 0,
     };
     let mut chunk = record(op::CHUNK, &header);
-    chunk.extend_from_slice(&compressed);
-    let len = (chunk.len() - 9) as u64;
-    chunk[1..9].copy_from_slice(&len.to_le_bytes());
+    let head = chunk.len();
+    let compressed = compress_parts(&mut chunk, parts(), len, level)?;
+    // The CRC follows the opcode, the length and three u64s; the compressed size ends the
+    // header.
+    chunk[33..37].copy_from_slice(&crc.finalize().to_le_bytes());
+    chunk[head - 8..head].copy_from_slice(&(compressed as u64).to_le_bytes());
+    let record_len = (chunk.len() - 9) as u64;
+    chunk[1..9].copy_from_slice(&record_len.to_le_bytes());
     // One message index per channel, channels in id order, entries in file order.
     let mut order: Vec<usize> = (0..messages.len()).collect();
     order.sort_by_key(|&k| messages[k].0);
     let mut indexes = Vec::with_capacity(messages.len() * 40);
-    let mut index_offsets = Vec::new();
+    let mut index_map = Vec::new();
     let mut k = 0;
     while k < order.len() {
         let ch = messages[order[k]].0;
@@ -155,39 +256,42 @@ fn make_piece(bytes: &[u8], messages: &[(u16, u64, u32)], base: u32, level: i32)
             .iter()
             .take_while(|&&j| messages[j].0 == ch)
             .count();
-        index_offsets.push((ch, indexes.len() as u64));
+        index_map.extend_from_slice(&ch.to_le_bytes());
+        index_map.extend_from_slice(&(indexes.len() as u64).to_le_bytes());
         message_index(
             &mut indexes,
             ch,
             order[k..k + n].iter().map(|&j| {
                 let (_, t, off) = messages[j];
-                (t, u64::from(off - base))
+                (t, u64::from(off))
             }),
         );
         k += n;
     }
-    Piece {
+    Ok(Piece {
         chunk,
         indexes,
-        index_offsets,
+        index_map,
         start_ns,
         end_ns,
-        compressed: compressed.len() as u64,
-        uncompressed: bytes.len() as u64,
-    }
+        compressed: compressed as u64,
+        uncompressed: len as u64,
+    })
 }
 
 /// What waits to be written, in file order: records, or chunks still being compressed.
 enum Out {
     /// A record (a metadata record names itself, for its index).
     Bytes(Vec<u8>, Option<String>),
-    Chunks(std::sync::mpsc::Receiver<Vec<Piece>>),
+    Chunks(std::sync::mpsc::Receiver<std::io::Result<Vec<Piece>>>),
 }
 
 /// The chunks being built, waiting for them. On a worker of a pool (the recorder runs its
 /// samples on one), waiting means running the pool's other jobs, among them these chunks:
 /// blocking there would deadlock a pool of one thread.
-fn wait_for(rx: &std::sync::mpsc::Receiver<Vec<Piece>>) -> Option<Vec<Piece>> {
+fn wait_for(
+    rx: &std::sync::mpsc::Receiver<std::io::Result<Vec<Piece>>>,
+) -> Option<std::io::Result<Vec<Piece>>> {
     use std::sync::mpsc::TryRecvError;
     loop {
         match rx.try_recv() {
@@ -202,24 +306,11 @@ fn wait_for(rx: &std::sync::mpsc::Receiver<Vec<Piece>>) -> Option<Vec<Piece>> {
     }
 }
 
-/// Lay out each chunk's segments, index and compress it, the chunks in parallel.
-fn build_pieces(chunks: Vec<Vec<Segment>>, level: i32) -> Vec<Piece> {
+/// Index and compress each chunk's segments, the chunks in parallel.
+fn build_pieces(chunks: Vec<Vec<Segment>>, level: i32) -> std::io::Result<Vec<Piece>> {
     chunks
         .into_par_iter()
-        .map(|segments| {
-            let len = segments.iter().map(Segment::len).sum();
-            let mut bytes = Vec::with_capacity(len);
-            let mut messages = Vec::new();
-            for s in &segments {
-                let base = bytes.len() as u32;
-                messages.extend(s.messages.iter().map(|&(c, t, o)| (c, t, o + base)));
-                bytes.extend_from_slice(&s.bytes);
-                for part in &s.more {
-                    bytes.extend_from_slice(part);
-                }
-            }
-            make_piece(&bytes, &messages, 0, level)
-        })
+        .map(|segments| make_piece(&segments, level))
         .collect()
 }
 
@@ -230,7 +321,8 @@ pub struct McapFile {
     schemas: Vec<Vec<u8>>,
     channels: Vec<Vec<u8>>,
     metadata_indexes: Vec<MetadataIndex>,
-    chunk_indexes: Vec<ChunkIndex>,
+    /// Chunk index records ([`chunk_index`]), for the summary.
+    chunk_indexes: Vec<Vec<u8>>,
     /// Messages per channel id.
     counts: Vec<u64>,
     span_ns: Option<(u64, u64)>,
@@ -450,7 +542,7 @@ impl McapFile {
                         }
                     };
                     let pieces = pieces
-                        .ok_or_else(|| std::io::Error::other("a chunk's compression failed"))?;
+                        .ok_or_else(|| std::io::Error::other("a chunk's compression failed"))??;
                     for piece in pieces {
                         self.write_piece(piece)?;
                     }
@@ -461,28 +553,9 @@ impl McapFile {
     }
 
     fn write_piece(&mut self, piece: Piece) -> std::io::Result<()> {
-        let chunk_start = self.pos;
-        let chunk_length = piece.chunk.len() as u64;
-        let index_length = piece.indexes.len() as u64;
+        self.chunk_indexes.push(chunk_index(&piece, self.pos));
         self.put(piece.chunk)?;
-        let index_start = self.pos;
-        self.put(piece.indexes)?;
-        self.chunk_indexes.push(ChunkIndex {
-            message_start_time: piece.start_ns,
-            message_end_time: piece.end_ns,
-            chunk_start_offset: chunk_start,
-            chunk_length,
-            message_index_offsets: piece
-                .index_offsets
-                .iter()
-                .map(|&(ch, off)| (ch, index_start + off))
-                .collect(),
-            message_index_length: index_length,
-            compression: "zstd".to_string(),
-            compressed_size: piece.compressed,
-            uncompressed_size: piece.uncompressed,
-        });
-        Ok(())
+        self.put(piece.indexes)
     }
 
     /// The rest of the messages, the data end, the summary, its offsets and the footer; then
@@ -540,8 +613,7 @@ impl McapFile {
             op::STATISTICS,
             vec![record(op::STATISTICS, &stats)],
         )?;
-        let chunks = std::mem::take(&mut self.chunk_indexes);
-        let chunk_records = chunks.iter().map(|c| record(op::CHUNK_INDEX, c)).collect();
+        let chunk_records = std::mem::take(&mut self.chunk_indexes);
         group(&mut self, op::CHUNK_INDEX, chunk_records)?;
         let metas = std::mem::take(&mut self.metadata_indexes);
         let meta_records = metas

@@ -98,3 +98,53 @@ fn a_file_reads_back_with_the_crates_reader_whatever_the_chunking() {
         }
     }
 }
+
+#[test]
+fn hand_written_chunk_indexes_are_the_crates() {
+    // A chunk of two segments on channels 2 and 5, placed at byte 1,000 of a file.
+    let mut a = Segment::default();
+    frame_message(&mut a.bytes, 5, 10, |o| o.extend_from_slice(b"first"));
+    a.messages.push((5, 10, 0));
+    let mut b = Segment::default();
+    frame_message(&mut b.bytes, 2, 20, |o| o.extend_from_slice(b"second"));
+    b.messages.push((2, 20, 0));
+    let at = b.bytes.len() as u32;
+    frame_message(&mut b.bytes, 5, 30, |o| o.extend_from_slice(b"third"));
+    b.messages.push((5, 30, at));
+    let piece = make_piece(&[a, b], 1).unwrap();
+    let mine = chunk_index(&piece, 1_000);
+    let index_start = 1_000 + piece.chunk.len() as u64;
+    // Channel 2's index comes first (channels in id order), then channel 5's.
+    let channel_2_index_len = 1 + 8 + 2 + 4 + 16;
+    let theirs = record(
+        op::CHUNK_INDEX,
+        &mcap::records::ChunkIndex {
+            message_start_time: 10,
+            message_end_time: 30,
+            chunk_start_offset: 1_000,
+            chunk_length: piece.chunk.len() as u64,
+            message_index_offsets: BTreeMap::from([
+                (2, index_start),
+                (5, index_start + channel_2_index_len),
+            ]),
+            message_index_length: piece.indexes.len() as u64,
+            compression: "zstd".into(),
+            compressed_size: piece.compressed,
+            uncompressed_size: piece.uncompressed,
+        },
+    );
+    assert_eq!(mine, theirs);
+    // The chunk's records, decompressed, are the segments end to end, and its CRC is theirs.
+    assert_eq!(piece.chunk[0], op::CHUNK);
+    let len = u64::from_le_bytes(piece.chunk[1..9].try_into().unwrap()) as usize;
+    assert_eq!(len + 9, piece.chunk.len());
+    let record = mcap::read::parse_record(op::CHUNK, &piece.chunk[9..]).unwrap();
+    let mcap::records::Record::Chunk { header, data } = record else {
+        panic!("a chunk record");
+    };
+    let plain = zstd::bulk::decompress(&data, header.uncompressed_size as usize).unwrap();
+    assert_eq!(plain.len() as u64, piece.uncompressed);
+    assert_eq!(header.uncompressed_crc, crc32fast::hash(&plain));
+    assert!(plain.windows(5).any(|w| w == b"first"));
+    assert!(plain.ends_with(b"third"));
+}
