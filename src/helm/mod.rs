@@ -3,12 +3,15 @@
 //! Scripted helmsmen: none (the initial orders hold), constant orders, and the
 //! proportional-derivative heading keeper of thesis section 4.2.2 ([`pd`]); and the traffic's
 //! route helmsman ([`route`]: line-of-sight guidance [`los`], the PD keeper on its course, PI
-//! speed control [`speed`]). Collision avoidance comes later, behind the same [`Helm::orders`].
+//! speed control [`speed`]). Collision avoidance (issue 7) is being built behind the same
+//! [`Helm::orders`]: so far its threat assessment ([`threat`]: CPA and TCPA, the vessel's
+//! part under COLREG rules 13 to 17, domain violation), not yet acted on.
 
 pub mod los;
 pub mod pd;
 pub mod route;
 pub mod speed;
+pub mod threat;
 
 use serde::{Deserialize, Serialize};
 
