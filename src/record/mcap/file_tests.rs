@@ -1,5 +1,6 @@
 //! Tests of the MCAP file writer against the `mcap` crate's own records and reader.
 use super::*;
+use crate::record::mcap::chunk::{make_piece, message_index};
 use mcap::records::{MessageHeader, MessageIndex, MessageIndexEntry};
 
 #[test]

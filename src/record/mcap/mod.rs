@@ -22,6 +22,7 @@
 //! simulated time. Chunks are zstd-compressed on the rayon pool while the world steps on, and
 //! written by a thread of their own.
 
+mod chunk;
 mod encode;
 mod events;
 pub mod file;
