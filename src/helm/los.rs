@@ -117,8 +117,9 @@ fn project(track: &Track, k: usize, p: [f64; 2]) -> (f64, f64, f64, f64) {
 }
 
 impl Los {
-    /// Guidance from segment `segment` on (switching on as the segments are reached).
-    pub fn guide(&self, track: &Track, mut segment: usize, p: [f64; 2]) -> Guidance {
+    /// Guidance from segment `segment` on (switching on as the segments are reached), along
+    /// the track moved `offset_m` to starboard (a helmsman making room: [`super::colreg`]).
+    pub fn guide(&self, track: &Track, mut segment: usize, p: [f64; 2], offset_m: f64) -> Guidance {
         let last = track.segments() - 1;
         loop {
             let (s, e, len, alpha) = project(track, segment, p);
@@ -134,7 +135,7 @@ impl Los {
                 continue;
             }
             return Guidance {
-                course: wrap_pi(alpha + (-e / self.lookahead_m).atan()),
+                course: wrap_pi(alpha + (-(e - offset_m) / self.lookahead_m).atan()),
                 cross_track_m: e,
                 to_go_m: (len - s).max(0.0),
                 segment,
@@ -165,18 +166,18 @@ mod tests {
             turn_radius_m: 0.0,
         };
         let t = track();
-        let g = l.guide(&t, 0, [100.0, 0.0]);
+        let g = l.guide(&t, 0, [100.0, 0.0], 0.0);
         assert_eq!((g.segment, g.course, g.cross_track_m), (0, 0.0, 0.0));
         assert!((g.to_go_m - 900.0).abs() < 1e-12);
         // 200 m to starboard (east) of a northbound track, lookahead 200 m: 45 deg to port.
-        let g = l.guide(&t, 0, [100.0, 200.0]);
+        let g = l.guide(&t, 0, [100.0, 200.0], 0.0);
         assert!((g.cross_track_m - 200.0).abs() < 1e-12);
         assert!((g.course + std::f64::consts::FRAC_PI_4).abs() < 1e-12);
         // Mirror: to port, steer to starboard by the same angle.
-        let m = l.guide(&t, 0, [100.0, -200.0]);
+        let m = l.guide(&t, 0, [100.0, -200.0], 0.0);
         assert!((m.course + g.course).abs() < 1e-12);
         // Far off, the course tends to straight at the track (90 deg).
-        let far = l.guide(&t, 0, [100.0, -1e7]);
+        let far = l.guide(&t, 0, [100.0, -1e7], 0.0);
         assert!((far.course - FRAC_PI_2).abs() < 1e-4);
     }
 
@@ -188,18 +189,18 @@ mod tests {
             turn_radius_m: 0.0,
         };
         let t = track();
-        assert_eq!(l.guide(&t, 0, [890.0, 0.0]).segment, 0);
-        let g = l.guide(&t, 0, [910.0, 0.0]);
+        assert_eq!(l.guide(&t, 0, [890.0, 0.0], 0.0).segment, 0);
+        let g = l.guide(&t, 0, [910.0, 0.0], 0.0);
         assert_eq!(g.segment, 1);
         // On the eastbound leg, 90 m south of its line (to starboard of it): steer north of
         // east.
         assert!((g.cross_track_m - 90.0).abs() < 1e-9);
         assert!(g.course < FRAC_PI_2);
         // Past the end of segment 0 but outside the circle: switched all the same.
-        assert_eq!(l.guide(&t, 0, [1200.0, -300.0]).segment, 1);
+        assert_eq!(l.guide(&t, 0, [1200.0, -300.0], 0.0).segment, 1);
         // The last point: arrived within R, not before.
-        assert!(!l.guide(&t, 1, [1000.0, 880.0]).arrived);
-        assert!(l.guide(&t, 1, [1000.0, 920.0]).arrived);
+        assert!(!l.guide(&t, 1, [1000.0, 880.0], 0.0).arrived);
+        assert!(l.guide(&t, 1, [1000.0, 920.0], 0.0).arrived);
         assert!((t.length_m() - 2000.0).abs() < 1e-12);
         // A 90 deg turn with a turning radius of 300 m: wheel over 300 tan(45 deg) = 300 m
         // before the waypoint.
@@ -207,7 +208,7 @@ mod tests {
             turn_radius_m: 300.0,
             ..l
         };
-        assert_eq!(w.guide(&t, 0, [690.0, 0.0]).segment, 0);
-        assert_eq!(w.guide(&t, 0, [710.0, 0.0]).segment, 1);
+        assert_eq!(w.guide(&t, 0, [690.0, 0.0], 0.0).segment, 0);
+        assert_eq!(w.guide(&t, 0, [710.0, 0.0], 0.0).segment, 1);
     }
 }

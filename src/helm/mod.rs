@@ -7,6 +7,7 @@
 //! [`Helm::orders`]: so far its threat assessment ([`threat`]: CPA and TCPA, the vessel's
 //! part under COLREG rules 13 to 17, domain violation), not yet acted on.
 
+pub mod colreg;
 pub mod los;
 pub mod pd;
 pub mod route;
@@ -90,10 +91,19 @@ pub enum Behaviour {
     KeepingDistance,
     /// At the end of the route.
     Arrived,
+    /// Moved to starboard of the lane for a ship met end on, or passing too close (COLREG
+    /// rules 14 and 8, [`colreg`]).
+    Avoiding,
+    /// Giving way in a crossing: to starboard, slowed (rule 15).
+    GivingWay,
+    /// Standing on: course and speed held (rule 17, or being overtaken).
+    StandingOn,
+    /// Not overtaking the ship ahead: in a narrow channel only by agreement (rules 9(e), 13).
+    HoldingBack,
 }
 
 impl Behaviour {
-    pub const ALL: [Behaviour; 7] = [
+    pub const ALL: [Behaviour; 11] = [
         Behaviour::None,
         Behaviour::ConstantOrders,
         Behaviour::HeadingKeeping,
@@ -101,6 +111,10 @@ impl Behaviour {
         Behaviour::SpeedLimit,
         Behaviour::KeepingDistance,
         Behaviour::Arrived,
+        Behaviour::Avoiding,
+        Behaviour::GivingWay,
+        Behaviour::StandingOn,
+        Behaviour::HoldingBack,
     ];
 
     pub fn name(self) -> &'static str {
@@ -112,6 +126,10 @@ impl Behaviour {
             Behaviour::SpeedLimit => "speed limit",
             Behaviour::KeepingDistance => "keeping distance",
             Behaviour::Arrived => "arrived",
+            Behaviour::Avoiding => "avoiding",
+            Behaviour::GivingWay => "giving way",
+            Behaviour::StandingOn => "standing on",
+            Behaviour::HoldingBack => "holding back",
         }
     }
 }
@@ -165,7 +183,15 @@ impl Helm {
             Helm::PdHeading(k) => {
                 v.rudder_order = k.rudder_order(v.state[2], v.state[5], v.ship.rudder.max);
             }
-            Helm::Route(r) => r.orders(v, felt.ahead, dt),
+            Helm::Route(r) => r.orders(v, felt, dt),
+        }
+    }
+
+    /// What the helmsman counts as a threat, if it avoids collisions.
+    pub fn threat_params(&self) -> Option<&threat::ThreatParams> {
+        match self {
+            Helm::Route(r) => r.params.avoidance.as_ref().map(|a| &a.threat),
+            _ => None,
         }
     }
 

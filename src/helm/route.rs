@@ -19,11 +19,13 @@ use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 
 use super::Behaviour;
+use super::colreg::{Avoidance, AvoidanceSpec, Avoider};
 use super::los::{Los, Track};
 use super::pd::HeadingKeeper;
 use super::speed::{self, SpeedPi};
+use super::threat::Role;
 use crate::ship::Vessel;
-use crate::world::Ahead;
+use crate::world::Felt;
 
 /// The route helmsman's settings, as a traffic scenario gives them (`[traffic.helm]`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -56,6 +58,9 @@ pub struct RouteHelmSpec {
     /// Time over which a gap is closed or opened, s.
     #[serde(default = "default_follow_time")]
     pub follow_time_s: f64,
+    /// Collision avoidance ([`super::colreg`]).
+    #[serde(default)]
+    pub avoidance: AvoidanceSpec,
 }
 
 fn default_follow_time() -> f64 {
@@ -98,6 +103,7 @@ impl Default for RouteHelmSpec {
             slow_down_l: default_slow_down(),
             follow_gap_l: two(),
             follow_time_s: default_follow_time(),
+            avoidance: AvoidanceSpec::default(),
         }
     }
 }
@@ -113,11 +119,13 @@ pub struct RouteParams {
     pub slow_down_m: f64,
     pub follow_gap_m: f64,
     pub follow_time_s: f64,
+    /// Collision avoidance, if on.
+    pub avoidance: Option<Avoidance>,
 }
 
 impl RouteParams {
-    /// The settings of `spec` for a ship of length `lpp` m.
-    pub fn new(spec: &RouteHelmSpec, lpp: f64) -> RouteParams {
+    /// The settings of `spec` for a ship of length `lpp` m and beam `beam` m.
+    pub fn new(spec: &RouteHelmSpec, lpp: f64, beam: f64) -> RouteParams {
         RouteParams {
             los: Los {
                 lookahead_m: spec.lookahead_l * lpp,
@@ -130,6 +138,7 @@ impl RouteParams {
             slow_down_m: spec.slow_down_l * lpp,
             follow_gap_m: spec.follow_gap_l * lpp,
             follow_time_s: spec.follow_time_s,
+            avoidance: Avoidance::new(&spec.avoidance, lpp, beam),
         }
     }
 }
@@ -152,6 +161,8 @@ pub struct RouteFollower {
     pub arrived: bool,
     /// What the last orders did.
     pub behaviour: Behaviour,
+    /// Collision avoidance's state, and its decisions.
+    pub avoider: Avoider,
 }
 
 impl RouteFollower {
@@ -176,6 +187,7 @@ impl RouteFollower {
             cross_track_m: 0.0,
             arrived: false,
             behaviour: Behaviour::FollowingRoute,
+            avoider: Avoider::default(),
         }
     }
 
@@ -194,12 +206,28 @@ impl RouteFollower {
         u
     }
 
-    /// This step's rudder and revolutions orders, keeping distance to `ahead`.
-    pub fn orders(&mut self, v: &mut Vessel, ahead: Option<Ahead>, dt: f64) {
+    /// This step's rudder and revolutions orders, from what the vessel felt: keeping distance
+    /// to the vessel ahead in the lane, and avoiding the most pressing threat.
+    pub fn orders(&mut self, v: &mut Vessel, felt: &Felt, dt: f64) {
         let p = &*self.params;
-        let g = p
-            .los
-            .guide(&self.track, self.segment, [v.state[0], v.state[1]]);
+        let avoid = p.avoidance.map(|a| {
+            self.avoider.orders(
+                &a,
+                felt.threat,
+                &felt.local,
+                v.ship.beam,
+                self.service_speed_m_s,
+                v.time,
+                dt,
+            )
+        });
+        let offset_m = avoid.map_or(0.0, |o| o.offset_m);
+        let g = p.los.guide(
+            &self.track,
+            self.segment,
+            [v.state[0], v.state[1]],
+            offset_m,
+        );
         self.segment = g.segment;
         self.cross_track_m = g.cross_track_m;
         self.arrived |= g.arrived;
@@ -216,12 +244,23 @@ impl RouteFollower {
         } else {
             Behaviour::FollowingRoute
         };
-        if let Some(a) = ahead {
+        if let Some(a) = felt.ahead {
             let follow = (a.speed_m_s + (a.gap_m - p.follow_gap_m) / p.follow_time_s).max(0.0);
             if follow < u_d {
                 u_d = follow;
                 self.behaviour = Behaviour::KeepingDistance;
             }
+        }
+        if let Some(cap) = avoid.and_then(|o| o.speed_cap_m_s) {
+            u_d = u_d.min(cap);
+        }
+        if let Some(role) = self.avoider.role() {
+            self.behaviour = match role {
+                Role::GiveWay => Behaviour::GivingWay,
+                Role::HeadOn | Role::None => Behaviour::Avoiding,
+                Role::Overtaking => Behaviour::HoldingBack,
+                Role::StandOn | Role::Overtaken => Behaviour::StandingOn,
+            };
         }
         if self.arrived {
             self.behaviour = Behaviour::Arrived;

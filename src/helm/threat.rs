@@ -20,7 +20,6 @@
 use crate::interaction::ship_ship::Hull;
 use crate::interaction::ship_ship::colreg::{self, Encounter};
 use crate::interaction::ship_ship::domain::Domain;
-use crate::ship::Vessel;
 
 /// A ship's position and velocity over ground, [north, east].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -30,13 +29,13 @@ pub struct Motion {
 }
 
 impl Motion {
-    /// The motion of `v`: its body velocities (surge u, sway v) turned through its heading.
-    pub fn of(v: &Vessel) -> Motion {
-        let [n, e, psi, u, sway, _] = v.state;
-        let (s, c) = psi.sin_cos();
+    /// The motion of a hull: its speed along its heading. Choice: the drift angle is left
+    /// out (a few degrees at most outside a turn), so that the world's hulls are all a
+    /// neighbour's motion needs.
+    pub fn of_hull(h: &Hull) -> Motion {
         Motion {
-            position_m: [n, e],
-            velocity_m_s: [u * c - sway * s, u * s + sway * c],
+            position_m: [h.x, h.y],
+            velocity_m_s: [h.speed * h.cos_psi, h.speed * h.sin_psi],
         }
     }
 }
@@ -52,9 +51,10 @@ pub struct Cpa {
     pub range_m: f64,
 }
 
-/// The closest point of approach of `other` to `own`. With no relative motion the distance
-/// never changes: TCPA is 0 and DCPA the present range.
-pub fn cpa(own: &Motion, other: &Motion) -> Cpa {
+/// The squared range now, TCPA and the squared DCPA of `other` to `own` (squares: the early
+/// tests of [`assess`], run for every neighbour every step, take no square root). With no
+/// relative motion the distance never changes: TCPA is 0 and DCPA the present range.
+fn approach(own: &Motion, other: &Motion) -> (f64, f64, f64) {
     let p = [
         other.position_m[0] - own.position_m[0],
         other.position_m[1] - own.position_m[1],
@@ -63,22 +63,24 @@ pub fn cpa(own: &Motion, other: &Motion) -> Cpa {
         other.velocity_m_s[0] - own.velocity_m_s[0],
         other.velocity_m_s[1] - own.velocity_m_s[1],
     ];
-    let range_m = p[0].hypot(p[1]);
+    let range2 = p[0] * p[0] + p[1] * p[1];
     let w2 = w[0] * w[0] + w[1] * w[1];
     // Below 1 mm/s of relative speed the ships keep their distance for hours: no approach.
     if w2 < 1e-6 {
-        return Cpa {
-            tcpa_s: 0.0,
-            dcpa_m: range_m,
-            range_m,
-        };
+        return (range2, 0.0, range2);
     }
     let tcpa_s = -(p[0] * w[0] + p[1] * w[1]) / w2;
     let at = [p[0] + w[0] * tcpa_s, p[1] + w[1] * tcpa_s];
+    (range2, tcpa_s, at[0] * at[0] + at[1] * at[1])
+}
+
+/// The closest point of approach of `other` to `own` (see [`approach`]).
+pub fn cpa(own: &Motion, other: &Motion) -> Cpa {
+    let (range2, tcpa_s, dcpa2) = approach(own, other);
     Cpa {
         tcpa_s,
-        dcpa_m: at[0].hypot(at[1]),
-        range_m,
+        dcpa_m: dcpa2.sqrt(),
+        range_m: range2.sqrt(),
     }
 }
 
@@ -179,6 +181,21 @@ pub struct Threat {
     pub in_domain: bool,
 }
 
+impl Threat {
+    /// How soon it needs acting on, s: a neighbour in the domain now, otherwise the time to
+    /// its CPA (the smaller, the more pressing).
+    pub fn urgency_s(&self) -> f64 {
+        if self.in_domain { 0.0 } else { self.cpa.tcpa_s }
+    }
+}
+
+/// The most pressing threat a vessel sees in a step, with the neighbour's world id.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Seen {
+    pub threat: Threat,
+    pub other_id: usize,
+}
+
 /// The threat `other` is to `own`, if any: within perception range, closing, and passing
 /// closer than the passing distance within the horizon, or already inside own's domain.
 pub fn assess(
@@ -187,15 +204,22 @@ pub fn assess(
     domain: Domain,
     p: &ThreatParams,
 ) -> Option<Threat> {
-    let c = cpa(own.1, other.1);
-    if c.range_m > p.perception_range_m {
+    let (range2, tcpa_s, dcpa2) = approach(own.1, other.1);
+    if range2 > p.perception_range_m * p.perception_range_m {
         return None;
     }
+    let closing = tcpa_s > 0.0
+        && tcpa_s <= p.horizon_s
+        && dcpa2 < p.passing_distance_m * p.passing_distance_m;
     let in_domain = domain.violated(own.0, other.0);
-    let closing = c.tcpa_s > 0.0 && c.tcpa_s <= p.horizon_s && c.dcpa_m < p.passing_distance_m;
     if !closing && !in_domain {
         return None;
     }
+    let c = Cpa {
+        tcpa_s,
+        dcpa_m: dcpa2.sqrt(),
+        range_m: range2.sqrt(),
+    };
     Some(Threat {
         cpa: c,
         role: role(own.0, other.0),

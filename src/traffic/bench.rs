@@ -80,6 +80,31 @@ pub fn network(vessels: usize) -> Result<Fairway, InputError> {
 
 /// A world of `vessels` thesis ships on [`network`], all sailing.
 pub fn world(vessels: usize) -> Result<World, InputError> {
+    let lane = 0.25 * CHANNEL_WIDTH_M;
+    let per_lane = per_lane();
+    let ships = (0..vessels).map(|k| {
+        let (channel, rest) = (k / (2 * per_lane), k % (2 * per_lane));
+        let (north_bound, slot) = (rest % 2 == 0, rest / 2);
+        let east = channel as f64 * CHANNEL_SPACING_M;
+        let along = END_MARGIN_M + slot as f64 * SPACING_M;
+        if north_bound {
+            ([along, east + lane], [CHANNEL_LENGTH_M, east + lane])
+        } else {
+            let north = CHANNEL_LENGTH_M - along - 0.5 * SPACING_M;
+            ([north, east - lane], [0.0, east - lane])
+        }
+    });
+    sailing(vessels, ships, &RouteHelmSpec::default())
+}
+
+/// A world of thesis ships on the channels of [`network`] (as many as `vessels` needs), each
+/// sailing at 5 m/s with the route helmsman `helm` from its start to its end on a straight
+/// track, given as ([north, east] start, end): an encounter set up by hand (tests, studies).
+pub fn sailing(
+    vessels: usize,
+    ships: impl Iterator<Item = ([f64; 2], [f64; 2])>,
+    helm: &RouteHelmSpec,
+) -> Result<World, InputError> {
     let fairway = Arc::new(FairwayWater::new(network(vessels)?));
     let waterway = Waterway::Fairway(fairway);
     let ship = library::load("thesis")?;
@@ -113,28 +138,13 @@ pub fn world(vessels: usize) -> Result<World, InputError> {
         .map_err(|e| InputError::new("generated network", "rudder", e, ""))?;
     template.rudder = neutral;
     template.rudder_order = neutral;
-    let params = Arc::new(RouteParams::new(&RouteHelmSpec::default(), ship.lpp));
-    let lane = 0.25 * CHANNEL_WIDTH_M;
+    let params = Arc::new(RouteParams::new(helm, ship.lpp, ship.beam));
     let mut vs = Vec::with_capacity(vessels);
     let mut helms = Vec::with_capacity(vessels);
-    let per_lane = per_lane();
-    for k in 0..vessels {
-        let (channel, rest) = (k / (2 * per_lane), k % (2 * per_lane));
-        let (north_bound, slot) = (rest % 2 == 0, rest / 2);
-        let east = channel as f64 * CHANNEL_SPACING_M;
-        let along = END_MARGIN_M + slot as f64 * SPACING_M;
-        let (p, end, psi) = if north_bound {
-            ([along, east + lane], [CHANNEL_LENGTH_M, east + lane], 0.0)
-        } else {
-            let north = CHANNEL_LENGTH_M - along - 0.5 * SPACING_M;
-            (
-                [north, east - lane],
-                [0.0, east - lane],
-                std::f64::consts::PI,
-            )
-        };
+    for (k, (p, end)) in ships.enumerate() {
         let mut v = template.clone();
         v.name = format!("v{k}");
+        let psi = (end[1] - p[1]).atan2(end[0] - p[0]);
         v.state = [p[0], p[1], psi, SPEED_M_S, 0.0, 0.0];
         let track = Arc::new(Track::new(
             vec![p, end],

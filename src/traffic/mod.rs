@@ -221,7 +221,7 @@ impl Traffic {
         let params = setup
             .fleet
             .iter()
-            .map(|e| Arc::new(RouteParams::new(&setup.helm, e.ship.lpp)))
+            .map(|e| Arc::new(RouteParams::new(&setup.helm, e.ship.lpp, e.ship.beam)))
             .collect();
         Ok(Traffic {
             world,

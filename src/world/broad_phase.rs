@@ -21,6 +21,13 @@ use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy, BvhWorkspace};
 /// A hull's box is inflated by this many of its lengths on every side.
 pub const INTERACTION_RANGE_L: f64 = 2.0;
 
+/// A hull's box also reaches this many of its lengths further ahead, for the helmsmen's
+/// perception (issue 7). Choice: 4 L. Two equal ships meeting end on then see each other at
+/// about 13 L (1.6 km for the 120 m thesis ship; 150 s closing at 5 m/s each), enough to alter
+/// to starboard by a few beams; the ship-to-ship forces and the blockage reach no further than
+/// before (their models cut off at their own ranges).
+pub const PERCEPTION_AHEAD_L: f64 = 3.0;
+
 /// The axis-aligned box of a hull of length `lpp` and beam `beam` at [north, east] `p` with
 /// heading sine and cosine `(s, c)`, inflated by `margin` on every side.
 pub fn hull_box(p: [f64; 2], (s, c): (f64, f64), lpp: f64, beam: f64, margin: f64) -> Aabb {
@@ -31,6 +38,21 @@ pub fn hull_box(p: [f64; 2], (s, c): (f64, f64), lpp: f64, beam: f64, margin: f6
         Vector::new(p[0] - hn, p[1] - he),
         Vector::new(p[0] + hn, p[1] + he),
     )
+}
+
+/// The box of [`hull_box`] reaching `ahead` further along the heading: the hull rectangle
+/// stretched forward, inflated by `margin` on every side.
+pub fn hull_box_ahead(
+    p: [f64; 2],
+    (s, c): (f64, f64),
+    lpp: f64,
+    beam: f64,
+    margin: f64,
+    ahead: f64,
+) -> Aabb {
+    // The stretched rectangle's centre moves ahead by half the stretch.
+    let centre = [p[0] + 0.5 * ahead * c, p[1] + 0.5 * ahead * s];
+    hull_box(centre, (s, c), lpp + ahead, beam, margin)
 }
 
 /// The candidate pairs of a world, kept from step to step.
@@ -268,6 +290,30 @@ mod tests {
                     s.1 += rng.next() - 0.5;
                 }
             }
+        }
+    }
+
+    /// The stretched box holds the hull and the water ahead of it, and no more astern.
+    #[test]
+    fn the_box_ahead_reaches_forward_only() {
+        for psi in [0.0, 0.4, 2.0, -1.2] {
+            let sc = f64::sin_cos(psi);
+            let (s, c) = sc;
+            let b = hull_box_ahead([5.0, 7.0], sc, 100.0, 20.0, 10.0, 400.0);
+            let plain = hull_box([5.0, 7.0], sc, 100.0, 20.0, 10.0);
+            let inside = |n: f64, e: f64| {
+                n >= b.mins.x - 1e-9
+                    && n <= b.maxs.x + 1e-9
+                    && e >= b.mins.y - 1e-9
+                    && e <= b.maxs.y + 1e-9
+            };
+            // The bow 400 m further on, and the stern, are inside; the plain box is inside.
+            for along in [-50.0, 50.0, 450.0] {
+                assert!(inside(5.0 + along * c, 7.0 + along * s), "{psi} {along}");
+            }
+            assert!(inside(plain.mins.x, plain.mins.y) || inside(plain.maxs.x, plain.maxs.y));
+            // Nothing reaches beyond the margin astern.
+            assert!(!inside(5.0 - 200.0 * c, 7.0 - 200.0 * s), "{psi}");
         }
     }
 

@@ -51,7 +51,7 @@ use crate::ship::{Integrator, Vessel};
 use crate::validity::ValidityPolicy;
 use crate::water::{Local, Waterway};
 
-use broad_phase::{BroadPhase, INTERACTION_RANGE_L, hull_box};
+use broad_phase::{BroadPhase, INTERACTION_RANGE_L, PERCEPTION_AHEAD_L, hull_box_ahead};
 use rayon::prelude::*;
 
 /// Worlds with at least this many vessels run their per-vessel stages on rayon's threads; a
@@ -78,6 +78,9 @@ pub struct Felt {
     pub ukc_m: f64,
     /// The nearest vessel ahead in this vessel's lane, among the pairs ([`ahead_of`]).
     pub ahead: Option<Ahead>,
+    /// The most pressing threat among the pairs, for a helmsman that avoids collisions
+    /// ([`crate::helm::threat`]).
+    pub threat: Option<crate::helm::threat::Seen>,
 }
 
 impl Felt {
@@ -90,6 +93,7 @@ impl Felt {
             other_ships_area_m2: 0.0,
             ukc_m: f64::INFINITY,
             ahead: None,
+            threat: None,
         }
     }
 }
@@ -471,7 +475,7 @@ impl World {
 }
 
 /// Every vessel's hull from its state and water, and its broad-phase box (inflated by the
-/// interaction range).
+/// interaction range, and reaching the perception range ahead).
 fn hulls_into(
     vessels: &[Vessel],
     felt: &[Felt],
@@ -482,12 +486,13 @@ fn hulls_into(
     let hulls = &*hulls;
     map_indexed(hulls.len(), boxes, |i| {
         let h = &hulls[i];
-        hull_box(
+        hull_box_ahead(
             [h.x, h.y],
             (h.sin_psi, h.cos_psi),
             h.lpp,
             h.beam,
             INTERACTION_RANGE_L * h.lpp,
+            PERCEPTION_AHEAD_L * h.lpp,
         )
     });
 }

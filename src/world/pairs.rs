@@ -5,6 +5,7 @@
 use rayon::prelude::*;
 
 use super::{Felt, World, map_indexed};
+use crate::helm::threat;
 use crate::interaction::Models;
 use crate::interaction::ship_ship::{self, Kind, ShipShipModel};
 use crate::interaction::squat::{Section, barrass};
@@ -116,6 +117,7 @@ impl World {
         }
         let (start, incidence, out) = (&self.incidence_start, &self.incidence, &self.pair_out);
         let (dt, hulls) = (self.dt, &self.hulls);
+        let (helms, ids, domain) = (&self.helms, &self.ids, self.models.domain);
         let work = |(k, (f, v)): (usize, (&mut Felt, &mut Vessel))| {
             for &pk in &incidence[start[k] as usize..start[k + 1] as usize] {
                 let (i, j) = pairs[pk as usize];
@@ -127,6 +129,21 @@ impl World {
                     && f.ahead.is_none_or(|b| a.gap_m < b.gap_m)
                 {
                     f.ahead = Some(a);
+                }
+                if let Some(p) = helms[k].threat_params()
+                    && let Some(t) = threat::assess(
+                        (&hulls[k], &threat::Motion::of_hull(&hulls[k])),
+                        (&hulls[other], &threat::Motion::of_hull(&hulls[other])),
+                        domain,
+                        p,
+                    )
+                    && f.threat
+                        .is_none_or(|s| t.urgency_s() < s.threat.urgency_s())
+                {
+                    f.threat = Some(threat::Seen {
+                        threat: t,
+                        other_id: ids[other],
+                    });
                 }
                 let Some(p) = o.pair else { continue };
                 let e = if side == 0 { p.a } else { p.b };

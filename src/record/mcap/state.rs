@@ -32,6 +32,10 @@ pub enum HelmBehaviour {
     SpeedLimit,
     KeepingDistance,
     Arrived,
+    Avoiding,
+    GivingWay,
+    StandingOn,
+    HoldingBack,
 }
 
 impl From<Behaviour> for HelmBehaviour {
@@ -44,6 +48,10 @@ impl From<Behaviour> for HelmBehaviour {
             Behaviour::SpeedLimit => HelmBehaviour::SpeedLimit,
             Behaviour::KeepingDistance => HelmBehaviour::KeepingDistance,
             Behaviour::Arrived => HelmBehaviour::Arrived,
+            Behaviour::Avoiding => HelmBehaviour::Avoiding,
+            Behaviour::GivingWay => HelmBehaviour::GivingWay,
+            Behaviour::StandingOn => HelmBehaviour::StandingOn,
+            Behaviour::HoldingBack => HelmBehaviour::HoldingBack,
         }
     }
 }

@@ -1,0 +1,219 @@
+//! `helm::colreg`: the route helmsman's collision avoidance in a channel (issue 7; studies.md
+//! section 5), acting on the most pressing threat the world found among a vessel's neighbours
+//! ([`super::threat`]).
+//!
+//! What the helmsman does, by its part in the encounter:
+//! - head-on (rule 14), or a close approach with no encounter class (rule 8): it moves to
+//!   starboard of its lane, by up to [`AvoidanceSpec::starboard_offset_b`] beams and never
+//!   closer to the starboard bank than [`AvoidanceSpec::bank_clearance_b`] beams, and holds
+//!   that until the CPA is [`AvoidanceSpec::clear_s`] behind it; rule 8 asks for action that is
+//!   early and large enough to be readily apparent, and rule 9 keeps it to the starboard side;
+//! - give way in a crossing (rule 15): the same move to starboard (passing astern of the other
+//!   ship, not ahead), and its speed held to [`AvoidanceSpec::give_way_speed`] of its service
+//!   speed until then;
+//! - overtaking (rule 13, and rule 9(e): only by agreement in a narrow channel): it does not
+//!   pass. The keeping of distance to the ship ahead in its lane holds it back ([`super::route`]);
+//! - stand on (rule 17) and being overtaken: course and speed held.
+//!
+//! Every decision, a new part against a new counterpart, is kept with its rule and reason
+//! ([`Decision`]) and is the helmsman's behaviour until it is over.
+
+use serde::{Deserialize, Serialize};
+
+use super::threat::{Role, Seen, ThreatParams};
+use crate::interaction::bank::Side;
+use crate::water::Local;
+use crate::world::broad_phase::{INTERACTION_RANGE_L, PERCEPTION_AHEAD_L};
+
+/// The avoidance settings of a vessel type, as a traffic scenario gives them
+/// (`[traffic.helm.avoidance]`), in the ship's own lengths and beams.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct AvoidanceSpec {
+    /// Avoid collisions at all (false: hold the route whatever comes, as a rule-breaker or the
+    /// control case of a study does).
+    pub enabled: bool,
+    /// The passing distance aimed for, centre to centre, own beams: a CPA closer than this is a
+    /// threat. Choice: 3 B, two beams of water between two equal hulls.
+    pub passing_distance_b: f64,
+    /// A CPA further ahead than this is not acted on yet, s.
+    pub horizon_s: f64,
+    /// The most the helmsman moves to starboard of its lane, own beams.
+    pub starboard_offset_b: f64,
+    /// The least water kept between the hull and the starboard bank's toe, own beams.
+    pub bank_clearance_b: f64,
+    /// How fast the offset is taken up and given back, m/s across the lane.
+    pub offset_rate_m_s: f64,
+    /// The speed of a give-way vessel, a fraction of its service speed.
+    pub give_way_speed: f64,
+    /// The move is held this long after the CPA, s.
+    pub clear_s: f64,
+}
+
+impl Default for AvoidanceSpec {
+    fn default() -> Self {
+        AvoidanceSpec {
+            enabled: true,
+            passing_distance_b: 3.0,
+            horizon_s: 300.0,
+            starboard_offset_b: 2.0,
+            bank_clearance_b: 0.5,
+            offset_rate_m_s: 1.0,
+            give_way_speed: 0.5,
+            clear_s: 30.0,
+        }
+    }
+}
+
+/// [`AvoidanceSpec`] for a ship of given length and beam, in SI units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Avoidance {
+    pub threat: ThreatParams,
+    pub max_offset_m: f64,
+    pub bank_clearance_m: f64,
+    pub offset_rate_m_s: f64,
+    pub give_way_speed: f64,
+    pub clear_s: f64,
+}
+
+impl Avoidance {
+    /// The settings of `spec` for a ship of `lpp` x `beam` m, or none if avoidance is off.
+    /// The perception range is the world's: the farthest two ships of this length see each
+    /// other end on (their broad-phase boxes, each reaching [`PERCEPTION_AHEAD_L`] ahead and
+    /// [`INTERACTION_RANGE_L`] around: 13 L).
+    pub fn new(spec: &AvoidanceSpec, lpp: f64, beam: f64) -> Option<Avoidance> {
+        spec.enabled.then_some(Avoidance {
+            threat: ThreatParams {
+                perception_range_m: 2.0 * (INTERACTION_RANGE_L + PERCEPTION_AHEAD_L + 0.5) * lpp,
+                passing_distance_m: spec.passing_distance_b * beam,
+                horizon_s: spec.horizon_s,
+            },
+            max_offset_m: spec.starboard_offset_b * beam,
+            bank_clearance_m: spec.bank_clearance_b * beam,
+            offset_rate_m_s: spec.offset_rate_m_s,
+            give_way_speed: spec.give_way_speed,
+            clear_s: spec.clear_s,
+        })
+    }
+}
+
+/// A decision of the helmsman: the part it took, under which rule, why, and against whom.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Decision {
+    pub time_s: f64,
+    pub role: Role,
+    pub rule: &'static str,
+    /// The world id of the other ship.
+    pub counterpart: usize,
+    pub reason: String,
+}
+
+/// What the avoidance asks of the route helmsman this step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Orders {
+    /// The lane's offset to starboard to steer along, m.
+    pub offset_m: f64,
+    /// A cap on the speed, m/s, while giving way.
+    pub speed_cap_m_s: Option<f64>,
+}
+
+/// A helmsman's avoidance state, from step to step.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Avoider {
+    /// The lane's present offset to starboard, m.
+    pub offset_m: f64,
+    /// The move to starboard is held until this time, s.
+    hold_until_s: f64,
+    /// The speed is held down until this time, s.
+    slow_until_s: f64,
+    /// The decision in force, if any, and the ones before it.
+    pub decisions: Vec<Decision>,
+    active: bool,
+}
+
+impl Avoider {
+    /// Whether a decision is in force.
+    pub fn active(&self) -> bool {
+        self.active
+    }
+
+    /// The part in force, if any.
+    pub fn role(&self) -> Option<Role> {
+        self.active
+            .then(|| self.decisions.last().map(|d| d.role))
+            .flatten()
+    }
+
+    /// This step's orders, at time `now_s`, for a vessel of `beam` m in `local` water seeing
+    /// `seen`, with service speed `service_m_s`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn orders(
+        &mut self,
+        a: &Avoidance,
+        seen: Option<Seen>,
+        local: &Local,
+        beam: f64,
+        service_m_s: f64,
+        now_s: f64,
+        dt: f64,
+    ) -> Orders {
+        if let Some(s) = seen {
+            let t = s.threat;
+            let acts = matches!(t.role, Role::HeadOn | Role::GiveWay | Role::None);
+            if acts {
+                let until = now_s + t.cpa.tcpa_s.max(0.0) + a.clear_s;
+                self.hold_until_s = self.hold_until_s.max(until);
+                if t.role == Role::GiveWay {
+                    self.slow_until_s = self.slow_until_s.max(until);
+                }
+            }
+            let new = self
+                .decisions
+                .last()
+                .is_none_or(|d| !self.active || d.counterpart != s.other_id || d.role != t.role);
+            if new {
+                self.decisions.push(Decision {
+                    time_s: now_s,
+                    role: t.role,
+                    rule: t.role.rule(),
+                    counterpart: s.other_id,
+                    reason: format!(
+                        "{}: CPA {:.0} m in {:.0} s (range {:.0} m){}",
+                        t.role.name(),
+                        t.cpa.dcpa_m,
+                        t.cpa.tcpa_s,
+                        t.cpa.range_m,
+                        if t.in_domain {
+                            ", inside the domain"
+                        } else {
+                            ""
+                        }
+                    ),
+                });
+                self.active = true;
+            }
+        } else if now_s >= self.hold_until_s && now_s >= self.slow_until_s {
+            self.active = false;
+        }
+        // The room to starboard: the toe less half the beam and the clearance, beyond the
+        // offset already taken.
+        let room = local
+            .banks
+            .iter()
+            .flatten()
+            .filter(|b| b.side == Side::Starboard)
+            .map(|b| b.distance_to_toe_m - 0.5 * beam - a.bank_clearance_m)
+            .fold(f64::INFINITY, f64::min);
+        let target = if now_s < self.hold_until_s {
+            a.max_offset_m.min(self.offset_m + room.max(0.0))
+        } else {
+            0.0
+        };
+        let step = a.offset_rate_m_s * dt;
+        self.offset_m += (target - self.offset_m).clamp(-step, step);
+        Orders {
+            offset_m: self.offset_m,
+            speed_cap_m_s: (now_s < self.slow_until_s).then_some(a.give_way_speed * service_m_s),
+        }
+    }
+}

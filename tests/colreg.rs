@@ -1,0 +1,87 @@
+//! The COLREG helmsmen in encounters set up by hand on the generated channel (400 m wide,
+//! 12 m deep, thesis ships of 120 x 26 m at 5 m/s): the rules fire, the ships pass at the
+//! passing distance aimed for, and without the rules the same encounter ends in contact.
+
+use narrows::helm::Helm;
+use narrows::helm::route::RouteHelmSpec;
+use narrows::helm::threat::Role;
+use narrows::traffic::bench;
+use narrows::world::{EventKind, World};
+
+/// The thesis ship's beam, m.
+const BEAM_M: f64 = 26.0;
+
+/// Run `w` for `seconds`, returning the least centre-to-centre distance of vessels 0 and 1
+/// and each one's east offset at that moment.
+fn run(w: &mut World, seconds: f64) -> (f64, [f64; 2]) {
+    let mut least = (f64::INFINITY, [0.0; 2]);
+    let steps = (seconds / w.dt).round() as usize;
+    for _ in 0..steps {
+        w.step().unwrap();
+        let (a, b) = (&w.vessels[0].state, &w.vessels[1].state);
+        let d = (a[0] - b[0]).hypot(a[1] - b[1]);
+        if d < least.0 {
+            least = (d, [a[1], b[1]]);
+        }
+    }
+    least
+}
+
+fn count(w: &World, kind: EventKind) -> usize {
+    w.events.events.iter().filter(|e| e.kind == kind).count()
+}
+
+fn decisions(w: &World, k: usize) -> Vec<(Role, &'static str, usize)> {
+    match &w.helms[k] {
+        Helm::Route(r) => r
+            .avoider
+            .decisions
+            .iter()
+            .map(|d| (d.role, d.rule, d.counterpart))
+            .collect(),
+        _ => panic!("a route helmsman"),
+    }
+}
+
+/// Two ships on the channel's centreline, 4 km apart, heading for each other.
+fn head_on(helm: &RouteHelmSpec) -> World {
+    let ships = [
+        ([10_000.0, 0.0], [20_000.0, 0.0]),
+        ([14_000.0, 0.0], [4_000.0, 0.0]),
+    ];
+    bench::sailing(2, ships.into_iter(), helm).unwrap()
+}
+
+#[test]
+fn head_on_both_alter_to_starboard_and_pass_at_the_passing_distance() {
+    let helm = RouteHelmSpec::default();
+    let mut w = head_on(&helm);
+    let (least, east) = run(&mut w, 800.0);
+    for kind in EventKind::ALL {
+        if kind != EventKind::NearMiss {
+            assert_eq!(count(&w, kind), 0, "{kind:?}");
+        }
+    }
+    let passing = helm.avoidance.passing_distance_b * BEAM_M;
+    assert!(
+        least >= passing,
+        "passed {least:.0} m apart, {passing:.0} m aimed for"
+    );
+    // Rule 14 for both, each against the other: the northbound ship went east (its
+    // starboard), the southbound one west.
+    assert_eq!(decisions(&w, 0)[0], (Role::HeadOn, "rule 14", 1));
+    assert_eq!(decisions(&w, 1)[0], (Role::HeadOn, "rule 14", 0));
+    assert!(east[0] > 0.0 && east[1] < 0.0, "{east:?}");
+    // Mirror symmetry: the two moved by the same amount.
+    assert!((east[0] + east[1]).abs() < 1.0, "{east:?}");
+}
+
+#[test]
+fn head_on_holding_course_ends_in_contact() {
+    let mut helm = RouteHelmSpec::default();
+    helm.avoidance.enabled = false;
+    let mut w = head_on(&helm);
+    run(&mut w, 800.0);
+    assert!(count(&w, EventKind::HullContact) > 0);
+    assert!(decisions(&w, 0).is_empty() && decisions(&w, 1).is_empty());
+}
