@@ -80,7 +80,7 @@ impl Avoidance {
     /// The settings of `spec` for a ship of `lpp` x `beam` m, or none if avoidance is off.
     /// The perception range is the world's: the farthest two ships of this length see each
     /// other end on (their broad-phase boxes, each reaching [`PERCEPTION_AHEAD_L`] ahead and
-    /// [`INTERACTION_RANGE_L`] around: 13 L).
+    /// [`INTERACTION_RANGE_L`] around: 11 L).
     pub fn new(spec: &AvoidanceSpec, lpp: f64, beam: f64) -> Option<Avoidance> {
         spec.enabled.then_some(Avoidance {
             threat: ThreatParams {

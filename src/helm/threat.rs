@@ -51,36 +51,40 @@ pub struct Cpa {
     pub range_m: f64,
 }
 
-/// The squared range now, TCPA and the squared DCPA of `other` to `own` (squares: the early
-/// tests of [`assess`], run for every neighbour every step, take no square root). With no
-/// relative motion the distance never changes: TCPA is 0 and DCPA the present range.
-fn approach(own: &Motion, other: &Motion) -> (f64, f64, f64) {
-    let p = [
-        other.position_m[0] - own.position_m[0],
-        other.position_m[1] - own.position_m[1],
-    ];
-    let w = [
-        other.velocity_m_s[0] - own.velocity_m_s[0],
-        other.velocity_m_s[1] - own.velocity_m_s[1],
-    ];
-    let range2 = p[0] * p[0] + p[1] * p[1];
+/// `other`'s position and velocity relative to `own`'s.
+fn relative(own: &Motion, other: &Motion) -> ([f64; 2], [f64; 2]) {
+    (
+        [
+            other.position_m[0] - own.position_m[0],
+            other.position_m[1] - own.position_m[1],
+        ],
+        [
+            other.velocity_m_s[0] - own.velocity_m_s[0],
+            other.velocity_m_s[1] - own.velocity_m_s[1],
+        ],
+    )
+}
+
+/// The closest point of approach of `other` to `own`. With no relative motion the distance
+/// never changes: TCPA is 0 and DCPA the present range.
+pub fn cpa(own: &Motion, other: &Motion) -> Cpa {
+    let (p, w) = relative(own, other);
+    let range_m = (p[0] * p[0] + p[1] * p[1]).sqrt();
     let w2 = w[0] * w[0] + w[1] * w[1];
     // Below 1 mm/s of relative speed the ships keep their distance for hours: no approach.
     if w2 < 1e-6 {
-        return (range2, 0.0, range2);
+        return Cpa {
+            tcpa_s: 0.0,
+            dcpa_m: range_m,
+            range_m,
+        };
     }
     let tcpa_s = -(p[0] * w[0] + p[1] * w[1]) / w2;
     let at = [p[0] + w[0] * tcpa_s, p[1] + w[1] * tcpa_s];
-    (range2, tcpa_s, at[0] * at[0] + at[1] * at[1])
-}
-
-/// The closest point of approach of `other` to `own` (see [`approach`]).
-pub fn cpa(own: &Motion, other: &Motion) -> Cpa {
-    let (range2, tcpa_s, dcpa2) = approach(own, other);
     Cpa {
         tcpa_s,
-        dcpa_m: dcpa2.sqrt(),
-        range_m: range2.sqrt(),
+        dcpa_m: (at[0] * at[0] + at[1] * at[1]).sqrt(),
+        range_m,
     }
 }
 
@@ -204,22 +208,23 @@ pub fn assess(
     domain: Domain,
     p: &ThreatParams,
 ) -> Option<Threat> {
-    let (range2, tcpa_s, dcpa2) = approach(own.1, other.1);
+    // Every neighbour, every step: the early tests are on squares and products, without a
+    // division or a root (closing within the horizon: -p.w in (0, horizon |w|^2]; passing
+    // closer than d: |p|^2 |w|^2 - (p.w)^2 < d^2 |w|^2).
+    let (rp, w) = relative(own.1, other.1);
+    let range2 = rp[0] * rp[0] + rp[1] * rp[1];
     if range2 > p.perception_range_m * p.perception_range_m {
         return None;
     }
-    let closing = tcpa_s > 0.0
-        && tcpa_s <= p.horizon_s
-        && dcpa2 < p.passing_distance_m * p.passing_distance_m;
+    let (w2, pw) = (w[0] * w[0] + w[1] * w[1], rp[0] * w[0] + rp[1] * w[1]);
+    let d2 = p.passing_distance_m * p.passing_distance_m;
+    let closing = -pw > 0.0 && -pw <= p.horizon_s * w2 && range2 * w2 - pw * pw < d2 * w2;
+    // Not closing, the domain decides; closing, it is only noted.
     let in_domain = domain.violated(own.0, other.0);
     if !closing && !in_domain {
         return None;
     }
-    let c = Cpa {
-        tcpa_s,
-        dcpa_m: dcpa2.sqrt(),
-        range_m: range2.sqrt(),
-    };
+    let c = cpa(own.1, other.1);
     Some(Threat {
         cpa: c,
         role: role(own.0, other.0),

@@ -22,10 +22,11 @@ use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy, BvhWorkspace};
 pub const INTERACTION_RANGE_L: f64 = 2.0;
 
 /// A hull's box also reaches this many of its lengths further ahead, for the helmsmen's
-/// perception (issue 7). Choice: 4 L. Two equal ships meeting end on then see each other at
-/// about 13 L (1.6 km for the 120 m thesis ship; 150 s closing at 5 m/s each), enough to alter
-/// to starboard by a few beams; the ship-to-ship forces and the blockage reach no further than
-/// before (their models cut off at their own ranges).
+/// perception (issue 7). Choice: 3 L. Two equal ships meeting end on then see each other at
+/// 11 L (1.3 km for the 120 m thesis ship; 130 s closing at 5 m/s each), enough to alter to
+/// starboard by two beams (4 L: 1.6 km, 6 % more time per step at 10,000 vessels); the
+/// ship-to-ship forces and the blockage reach no further than before (their models cut off at
+/// their own ranges).
 pub const PERCEPTION_AHEAD_L: f64 = 3.0;
 
 /// The axis-aligned box of a hull of length `lpp` and beam `beam` at [north, east] `p` with

@@ -119,6 +119,8 @@ impl World {
         let (dt, hulls) = (self.dt, &self.hulls);
         let (helms, ids, domain) = (&self.helms, &self.ids, self.models.domain);
         let work = |(k, (f, v)): (usize, (&mut Felt, &mut Vessel))| {
+            let (params, own_motion) =
+                (helms[k].threat_params(), threat::Motion::of_hull(&hulls[k]));
             for &pk in &incidence[start[k] as usize..start[k + 1] as usize] {
                 let (i, j) = pairs[pk as usize];
                 let o = &out[pk as usize];
@@ -130,9 +132,9 @@ impl World {
                 {
                     f.ahead = Some(a);
                 }
-                if let Some(p) = helms[k].threat_params()
+                if let Some(p) = params
                     && let Some(t) = threat::assess(
-                        (&hulls[k], &threat::Motion::of_hull(&hulls[k])),
+                        (&hulls[k], &own_motion),
                         (&hulls[other], &threat::Motion::of_hull(&hulls[other])),
                         domain,
                         p,
