@@ -158,6 +158,28 @@ fn bad_traffic_input_names_the_field() {
             ),
             "traffic.fleet[1].ship",
         ),
+        // The avoidance settings.
+        (
+            hour.replace(
+                "[output]",
+                "[traffic.helm.avoidance]\npassing_distance_b = -1.0\n\n[output]",
+            ),
+            "traffic.helm.avoidance.passing_distance_b",
+        ),
+        (
+            hour.replace(
+                "[output]",
+                "[traffic.helm.avoidance]\ngive_way_speed = 1.5\n\n[output]",
+            ),
+            "traffic.helm.avoidance.give_way_speed",
+        ),
+        (
+            hour.replace(
+                "[output]",
+                "[traffic.helm.avoidance]\nrule = 14\n\n[output]",
+            ),
+            "rule",
+        ),
     ];
     for (text, field) in cases {
         let e = input_error(&text);

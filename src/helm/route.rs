@@ -11,7 +11,7 @@
 //! Keeping distance (car following, the least a traffic needs before collision avoidance):
 //! with a vessel ahead in its lane going its way, the desired speed is at most
 //! u_ahead + (gap - g_min) / T, with g_min = [`RouteHelmSpec::follow_gap_l`] ship lengths
-//! (2 L by default) and T = [`RouteHelmSpec::follow_time_s`] (120 s), never below zero: it
+//! (2.5 L by default) and T = [`RouteHelmSpec::follow_time_s`] (120 s), never below zero: it
 //! closes a larger gap slowly and opens a smaller one.
 
 use std::sync::Arc;
@@ -53,7 +53,7 @@ pub struct RouteHelmSpec {
     #[serde(default = "default_slow_down")]
     pub slow_down_l: f64,
     /// Smallest gap kept to a vessel ahead in the lane, ship lengths.
-    #[serde(default = "two")]
+    #[serde(default = "default_follow_gap")]
     pub follow_gap_l: f64,
     /// Time over which a gap is closed or opened, s.
     #[serde(default = "default_follow_time")]
@@ -65,6 +65,13 @@ pub struct RouteHelmSpec {
 
 fn default_follow_time() -> f64 {
     120.0
+}
+
+/// Choice: 2.5 L, stern to bow. A ship following at 2 L has the other's midship 3 L ahead, on
+/// the edge of Fujii's harbour domain (3 L ahead: [`crate::interaction::ship_ship::domain`]),
+/// and logs a near miss for the whole of the following.
+fn default_follow_gap() -> f64 {
+    2.5
 }
 
 fn two() -> f64 {
@@ -101,7 +108,7 @@ impl Default for RouteHelmSpec {
             kd_s: default_kd_s(),
             speed_ti_s: default_ti(),
             slow_down_l: default_slow_down(),
-            follow_gap_l: two(),
+            follow_gap_l: default_follow_gap(),
             follow_time_s: default_follow_time(),
             avoidance: AvoidanceSpec::default(),
         }

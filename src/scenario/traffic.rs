@@ -20,8 +20,17 @@
 //! kd_s = 60.0
 //! speed_ti_s = 60.0                # PI speed integral time
 //! slow_down_l = 8.0                # a lower limit ahead is taken up this far before it
-//! follow_gap_l = 2.0               # smallest gap to a vessel ahead in the lane, ship lengths
+//! follow_gap_l = 2.5               # smallest gap to a vessel ahead in the lane, ship lengths
 //! follow_time_s = 120.0            # time to close or open a gap
+//! [traffic.helm.avoidance]         # COLREG collision avoidance (helm::colreg); the defaults
+//! enabled = true                   # false: hold the route whatever comes
+//! passing_distance_b = 3.0         # CPA aimed for, centre to centre, own beams
+//! horizon_s = 300.0                # a CPA further ahead is not acted on yet
+//! starboard_offset_b = 2.0         # the most it moves to starboard of its lane, own beams
+//! bank_clearance_b = 0.5           # water kept to the starboard bank's toe, own beams
+//! offset_rate_m_s = 1.0            # how fast the offset is taken up and given back
+//! give_way_speed = 0.5             # a give-way vessel's speed, share of its service speed
+//! clear_s = 30.0                   # the move is held this long after the CPA
 //!
 //! [[traffic.fleet]]
 //! ship = "thesis"                  # bundled name or ship file
@@ -142,6 +151,27 @@ impl Scenario {
         ] {
             c.positive(&format!("traffic.helm.{k}"), v)?;
         }
+        let a = &h.avoidance;
+        for (k, v) in [
+            ("passing_distance_b", a.passing_distance_b),
+            ("horizon_s", a.horizon_s),
+            ("offset_rate_m_s", a.offset_rate_m_s),
+        ] {
+            c.positive(&format!("traffic.helm.avoidance.{k}"), v)?;
+        }
+        for (k, v) in [
+            ("starboard_offset_b", a.starboard_offset_b),
+            ("bank_clearance_b", a.bank_clearance_b),
+            ("clear_s", a.clear_s),
+        ] {
+            c.non_negative(&format!("traffic.helm.avoidance.{k}"), v)?;
+        }
+        c.within(
+            "traffic.helm.avoidance.give_way_speed",
+            a.give_way_speed,
+            0.0,
+            1.0,
+        )?;
         if spec.fleet.is_empty() {
             return Err(InputError::new(
                 src,
