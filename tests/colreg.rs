@@ -43,25 +43,32 @@ fn decisions(w: &World, k: usize) -> Vec<(Role, &'static str, usize)> {
     }
 }
 
-/// Two ships on the channel's centreline, 4 km apart, heading for each other.
-fn head_on(helm: &RouteHelmSpec) -> World {
+/// Two ships on the channel's centreline, 4 km apart, heading for each other: the first
+/// northbound, the second southbound, with helmsmen `helms` (one for both, or one each).
+fn head_on(helms: &[RouteHelmSpec]) -> World {
     let ships = [
         ([10_000.0, 0.0], [20_000.0, 0.0]),
         ([14_000.0, 0.0], [4_000.0, 0.0]),
     ];
-    bench::sailing(2, ships.into_iter(), helm).unwrap()
+    bench::sailing(2, ships.into_iter(), helms).unwrap()
+}
+
+fn no_contact(w: &World) {
+    for kind in [
+        EventKind::Grounding,
+        EventKind::BankContact,
+        EventKind::HullContact,
+    ] {
+        assert_eq!(count(w, kind), 0, "{kind:?}");
+    }
 }
 
 #[test]
 fn head_on_both_alter_to_starboard_and_pass_at_the_passing_distance() {
     let helm = RouteHelmSpec::default();
-    let mut w = head_on(&helm);
+    let mut w = head_on(std::slice::from_ref(&helm));
     let (least, east) = run(&mut w, 800.0);
-    for kind in EventKind::ALL {
-        if kind != EventKind::NearMiss {
-            assert_eq!(count(&w, kind), 0, "{kind:?}");
-        }
-    }
+    no_contact(&w);
     let passing = helm.avoidance.passing_distance_b * BEAM_M;
     assert!(
         least >= passing,
@@ -80,8 +87,50 @@ fn head_on_both_alter_to_starboard_and_pass_at_the_passing_distance() {
 fn head_on_holding_course_ends_in_contact() {
     let mut helm = RouteHelmSpec::default();
     helm.avoidance.enabled = false;
-    let mut w = head_on(&helm);
+    let mut w = head_on(&[helm]);
     run(&mut w, 800.0);
     assert!(count(&w, EventKind::HullContact) > 0);
     assert!(decisions(&w, 0).is_empty() && decisions(&w, 1).is_empty());
+}
+
+#[test]
+fn a_rule_breaker_holding_its_course_is_kept_clear_of_by_the_other_alone() {
+    // The southbound ship ignores the rules; the northbound one moves by all the CPA lacks.
+    // Alone it needs more than the default 3 B of move (its lag behind the guidance eats
+    // into it): its type is given 4 B, which this 400 m reach has room for.
+    let mut keeps = RouteHelmSpec::default();
+    keeps.avoidance.starboard_offset_b = 4.0;
+    let mut breaks = RouteHelmSpec::default();
+    breaks.avoidance.enabled = false;
+    let mut w = head_on(&[keeps, breaks]);
+    let (least, east) = run(&mut w, 800.0);
+    no_contact(&w);
+    let passing = keeps.avoidance.passing_distance_b * BEAM_M;
+    assert!(
+        least >= passing,
+        "passed {least:.0} m apart, {passing:.0} m aimed for"
+    );
+    assert_eq!(decisions(&w, 0)[0], (Role::HeadOn, "rule 14", 1));
+    assert!(decisions(&w, 1).is_empty());
+    // The rule-breaker stayed on its line (within the few metres the other ship's suction
+    // moves it); the other went to starboard by the passing distance.
+    assert!(east[1].abs() < 5.0 && east[0] > passing - 5.0, "{east:?}");
+}
+
+#[test]
+fn the_head_on_pass_holds_at_half_the_step() {
+    let helm = [RouteHelmSpec::default()];
+    let mut coarse = head_on(&helm);
+    let (a, east_a) = run(&mut coarse, 800.0);
+    let mut fine = head_on(&helm);
+    fine.dt = 0.05;
+    let (b, east_b) = run(&mut fine, 800.0);
+    assert!(
+        (a - b).abs() < 0.02 * a,
+        "{a:.1} m at 0.1 s, {b:.1} m at 0.05 s"
+    );
+    assert!(
+        (east_a[0] - east_b[0]).abs() < 0.02 * east_a[0],
+        "{east_a:?} {east_b:?}"
+    );
 }

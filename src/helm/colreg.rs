@@ -4,10 +4,14 @@
 //!
 //! What the helmsman does, by its part in the encounter:
 //! - head-on (rule 14), or a close approach with no encounter class (rule 8): it moves to
-//!   starboard of its lane, by up to [`AvoidanceSpec::starboard_offset_b`] beams and never
-//!   closer to the starboard bank than [`AvoidanceSpec::bank_clearance_b`] beams, and holds
-//!   that until the CPA is [`AvoidanceSpec::clear_s`] behind it; rule 8 asks for action that is
-//!   early and large enough to be readily apparent, and rule 9 keeps it to the starboard side;
+//!   starboard of its lane by what the CPA lacks of the passing distance (plus a beam,
+//!   for the lag of the ship behind its guidance; head-on, half of it, as both alter), taken
+//!   up again while the threat lasts, so that two ships that both act each move by about half
+//!   and a ship whose counterpart does not act (rule 17(b)) moves by all of it; at most [`AvoidanceSpec::starboard_offset_b`]
+//!   beams, and never closer to the starboard bank than [`AvoidanceSpec::bank_clearance_b`]
+//!   beams. It holds the move until the CPA is [`AvoidanceSpec::clear_s`] behind it. Rule 8
+//!   asks for action that is early and large enough to be readily apparent, and rule 9 keeps
+//!   it to the starboard side;
 //! - give way in a crossing (rule 15): the same move to starboard (passing astern of the other
 //!   ship, not ahead), and its speed held to [`AvoidanceSpec::give_way_speed`] of its service
 //!   speed until then;
@@ -56,9 +60,9 @@ impl Default for AvoidanceSpec {
             enabled: true,
             passing_distance_b: 3.0,
             horizon_s: 300.0,
-            starboard_offset_b: 2.0,
+            starboard_offset_b: 3.0,
             bank_clearance_b: 0.5,
-            offset_rate_m_s: 1.0,
+            offset_rate_m_s: 1.5,
             give_way_speed: 0.5,
             clear_s: 30.0,
         }
@@ -122,6 +126,8 @@ pub struct Orders {
 pub struct Avoider {
     /// The lane's present offset to starboard, m.
     pub offset_m: f64,
+    /// The offset being taken up, m.
+    target_m: f64,
     /// The move to starboard is held until this time, s.
     hold_until_s: f64,
     /// The speed is held down until this time, s.
@@ -161,6 +167,14 @@ impl Avoider {
             let t = s.threat;
             let acts = matches!(t.role, Role::HeadOn | Role::GiveWay | Role::None);
             if acts {
+                // Head-on both alter (rule 14): each takes half of what is lacking, and takes
+                // half again while it still lacks (all of it if the other does nothing).
+                let share = if t.role == Role::HeadOn { 0.5 } else { 1.0 };
+                let lacking = share * (a.threat.passing_distance_m + beam - t.cpa.dcpa_m);
+                self.target_m = self
+                    .target_m
+                    .max(self.offset_m + lacking.max(0.0))
+                    .min(a.max_offset_m);
                 let until = now_s + t.cpa.tcpa_s.max(0.0) + a.clear_s;
                 self.hold_until_s = self.hold_until_s.max(until);
                 if t.role == Role::GiveWay {
@@ -204,11 +218,10 @@ impl Avoider {
             .filter(|b| b.side == Side::Starboard)
             .map(|b| b.distance_to_toe_m - 0.5 * beam - a.bank_clearance_m)
             .fold(f64::INFINITY, f64::min);
-        let target = if now_s < self.hold_until_s {
-            a.max_offset_m.min(self.offset_m + room.max(0.0))
-        } else {
-            0.0
-        };
+        if now_s >= self.hold_until_s {
+            self.target_m = 0.0;
+        }
+        let target = self.target_m.min(self.offset_m + room.max(0.0));
         let step = a.offset_rate_m_s * dt;
         self.offset_m += (target - self.offset_m).clamp(-step, step);
         Orders {

@@ -26,9 +26,9 @@
 //! enabled = true                   # false: hold the route whatever comes
 //! passing_distance_b = 3.0         # CPA aimed for, centre to centre, own beams
 //! horizon_s = 300.0                # a CPA further ahead is not acted on yet
-//! starboard_offset_b = 2.0         # the most it moves to starboard of its lane, own beams
+//! starboard_offset_b = 3.0         # the most it moves to starboard of its lane, own beams
 //! bank_clearance_b = 0.5           # water kept to the starboard bank's toe, own beams
-//! offset_rate_m_s = 1.0            # how fast the offset is taken up and given back
+//! offset_rate_m_s = 1.5            # how fast the offset is taken up and given back
 //! give_way_speed = 0.5             # a give-way vessel's speed, share of its service speed
 //! clear_s = 30.0                   # the move is held this long after the CPA
 //!

@@ -94,16 +94,17 @@ pub fn world(vessels: usize) -> Result<World, InputError> {
             ([north, east - lane], [0.0, east - lane])
         }
     });
-    sailing(vessels, ships, &RouteHelmSpec::default())
+    sailing(vessels, ships, &[RouteHelmSpec::default()])
 }
 
 /// A world of thesis ships on the channels of [`network`] (as many as `vessels` needs), each
-/// sailing at 5 m/s with the route helmsman `helm` from its start to its end on a straight
-/// track, given as ([north, east] start, end): an encounter set up by hand (tests, studies).
+/// sailing at 5 m/s with a route helmsman from its start to its end on a straight track, given
+/// as ([north, east] start, end): an encounter set up by hand (tests, studies). Ship k has the
+/// helmsman `helms[k]`, the last one for the ships beyond them (one for all: `&[spec]`).
 pub fn sailing(
     vessels: usize,
     ships: impl Iterator<Item = ([f64; 2], [f64; 2])>,
-    helm: &RouteHelmSpec,
+    helms: &[RouteHelmSpec],
 ) -> Result<World, InputError> {
     let fairway = Arc::new(FairwayWater::new(network(vessels)?));
     let waterway = Waterway::Fairway(fairway);
@@ -138,10 +139,22 @@ pub fn sailing(
         .map_err(|e| InputError::new("generated network", "rudder", e, ""))?;
     template.rudder = neutral;
     template.rudder_order = neutral;
-    let params = Arc::new(RouteParams::new(helm, ship.lpp, ship.beam));
+    if helms.is_empty() {
+        return Err(InputError::new(
+            "generated network",
+            "helms",
+            "no route helmsman was given",
+            "give one for all the ships, or one for each",
+        ));
+    }
+    let params: Vec<_> = helms
+        .iter()
+        .map(|h| Arc::new(RouteParams::new(h, ship.lpp, ship.beam)))
+        .collect();
     let mut vs = Vec::with_capacity(vessels);
     let mut helms = Vec::with_capacity(vessels);
     for (k, (p, end)) in ships.enumerate() {
+        let params = &params[k.min(params.len() - 1)];
         let mut v = template.clone();
         v.name = format!("v{k}");
         let psi = (end[1] - p[1]).atan2(end[0] - p[0]);
