@@ -134,3 +134,51 @@ fn the_head_on_pass_holds_at_half_the_step() {
         "{east_a:?} {east_b:?}"
     );
 }
+
+/// Two ships in their lanes heading for the junction of two crossing channels, due at the
+/// conflict point together: the first northbound, the second eastbound (so the first is on
+/// the second's starboard side).
+fn crossing(helms: &[RouteHelmSpec]) -> World {
+    let ships = [
+        ([-2_600.0, 100.0], [2_400.0, 100.0]),
+        ([-100.0, -2_400.0], [-100.0, 2_600.0]),
+    ];
+    let fairway = bench::crossing(3_000.0).unwrap();
+    bench::sailing_on(fairway, 2, ships.into_iter(), helms).unwrap()
+}
+
+#[test]
+fn crossing_the_ship_with_the_other_to_starboard_gives_way_and_the_other_stands_on() {
+    let helm = RouteHelmSpec::default();
+    let mut w = crossing(std::slice::from_ref(&helm));
+    let mut slowest = f64::INFINITY;
+    let mut least = f64::INFINITY;
+    for _ in 0..9_000 {
+        w.step().unwrap();
+        let (a, b) = (&w.vessels[0].state, &w.vessels[1].state);
+        least = least.min((a[0] - b[0]).hypot(a[1] - b[1]));
+        slowest = slowest.min(w.vessels[1].state[3]);
+    }
+    no_contact(&w);
+    let passing = helm.avoidance.passing_distance_b * BEAM_M;
+    assert!(
+        least >= passing,
+        "passed {least:.0} m apart, {passing:.0} m aimed for"
+    );
+    assert_eq!(decisions(&w, 1)[0], (Role::GiveWay, "rule 15", 0));
+    assert_eq!(decisions(&w, 0)[0], (Role::StandOn, "rule 17", 1));
+    // The give-way ship slowed towards half its 5 m/s; the stand-on ship kept its speed.
+    assert!(
+        slowest < 4.0,
+        "the give-way ship's least speed {slowest:.2} m/s"
+    );
+}
+
+#[test]
+fn crossing_with_nobody_giving_way_ends_in_contact() {
+    let mut helm = RouteHelmSpec::default();
+    helm.avoidance.enabled = false;
+    let mut w = crossing(&[helm]);
+    run(&mut w, 900.0);
+    assert!(count(&w, EventKind::HullContact) > 0);
+}

@@ -78,6 +78,51 @@ pub fn network(vessels: usize) -> Result<Fairway, InputError> {
     )
 }
 
+/// Two straight two-way channels crossing at right angles at the origin, one north-south and
+/// one east-west, each [`CHANNEL_WIDTH_M`] wide at the bottom, [`CHANNEL_DEPTH_M`] deep and
+/// `half_length_m` from the junction to each entrance: a crossing set up by hand.
+pub fn crossing(half_length_m: f64) -> Result<Fairway, InputError> {
+    let node = |id: &str, kind, position| Node {
+        id: id.to_string(),
+        kind,
+        position,
+    };
+    let h = half_length_m;
+    let nodes = vec![
+        node("j", NodeKind::Junction, [0.0, 0.0]),
+        node("s", NodeKind::Entrance, [-h, 0.0]),
+        node("n", NodeKind::Entrance, [h, 0.0]),
+        node("w", NodeKind::Entrance, [0.0, -h]),
+        node("e", NodeKind::Entrance, [0.0, h]),
+    ];
+    let leg = |id: &str, from: &str, to: &str| RawLeg {
+        id: id.to_string(),
+        from: from.to_string(),
+        to: to.to_string(),
+        points: Vec::new(),
+        bottom_width_m: CHANNEL_WIDTH_M,
+        depth_m: CHANNEL_DEPTH_M,
+        left: Bank::Sloped { slope: 3.0 },
+        right: Bank::Sloped { slope: 3.0 },
+        speed_limit_kn: None,
+        traffic: LegTraffic::TwoWay,
+    };
+    Fairway::build(
+        "crossing".into(),
+        "two channels crossing at right angles".into(),
+        None,
+        nodes,
+        vec![
+            leg("sj", "s", "j"),
+            leg("jn", "j", "n"),
+            leg("wj", "w", "j"),
+            leg("je", "j", "e"),
+        ],
+        "generated crossing",
+        &|node, i| format!("{}[{i}]", if node { "node" } else { "leg" }),
+    )
+}
+
 /// A world of `vessels` thesis ships on [`network`], all sailing.
 pub fn world(vessels: usize) -> Result<World, InputError> {
     let lane = 0.25 * CHANNEL_WIDTH_M;
@@ -106,7 +151,18 @@ pub fn sailing(
     ships: impl Iterator<Item = ([f64; 2], [f64; 2])>,
     helms: &[RouteHelmSpec],
 ) -> Result<World, InputError> {
-    let fairway = Arc::new(FairwayWater::new(network(vessels)?));
+    sailing_on(network(vessels)?, vessels, ships, helms)
+}
+
+/// [`sailing`] on `fairway`, whose legs are all [`CHANNEL_DEPTH_M`] deep.
+pub fn sailing_on(
+    fairway: Fairway,
+    vessels: usize,
+    ships: impl Iterator<Item = ([f64; 2], [f64; 2])>,
+    helms: &[RouteHelmSpec],
+) -> Result<World, InputError> {
+    let ships: Vec<_> = ships.collect();
+    let fairway = Arc::new(FairwayWater::new(fairway));
     let waterway = Waterway::Fairway(fairway);
     let ship = library::load("thesis")?;
     // One template vessel in the channels' water: its revolutions and neutral rudder hold
@@ -117,7 +173,11 @@ pub fn sailing(
         CHANNEL_DEPTH_M,
         ModelOptions::default(),
     );
-    let local = waterway.sense(END_MARGIN_M, 0.25 * CHANNEL_WIDTH_M, 0.0);
+    // The water at the first ship's start (all sail the same depth).
+    let at = ships
+        .first()
+        .map_or([END_MARGIN_M, 0.25 * CHANNEL_WIDTH_M], |s| s.0);
+    let local = waterway.sense(at[0], at[1], 0.0);
     template.set_water(Water {
         depth: local.depth_m,
         section: local.section,
@@ -153,7 +213,7 @@ pub fn sailing(
         .collect();
     let mut vs = Vec::with_capacity(vessels);
     let mut helms = Vec::with_capacity(vessels);
-    for (k, (p, end)) in ships.enumerate() {
+    for (k, &(p, end)) in ships.iter().enumerate() {
         let params = &params[k.min(params.len() - 1)];
         let mut v = template.clone();
         v.name = format!("v{k}");
