@@ -125,6 +125,11 @@ pub fn crossing(half_length_m: f64) -> Result<Fairway, InputError> {
 
 /// A world of `vessels` thesis ships on [`network`], all sailing.
 pub fn world(vessels: usize) -> Result<World, InputError> {
+    world_with(vessels, &RouteHelmSpec::default())
+}
+
+/// [`world`] with the route helmsman `helm` (for instance with avoidance off, to measure it).
+pub fn world_with(vessels: usize, helm: &RouteHelmSpec) -> Result<World, InputError> {
     let lane = 0.25 * CHANNEL_WIDTH_M;
     let per_lane = per_lane();
     let ships = (0..vessels).map(|k| {
@@ -139,7 +144,7 @@ pub fn world(vessels: usize) -> Result<World, InputError> {
             ([north, east - lane], [0.0, east - lane])
         }
     });
-    sailing(vessels, ships, &[RouteHelmSpec::default()])
+    sailing(vessels, ships, std::slice::from_ref(helm))
 }
 
 /// A world of thesis ships on the channels of [`network`] (as many as `vessels` needs), each
