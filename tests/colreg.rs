@@ -182,3 +182,33 @@ fn crossing_with_nobody_giving_way_ends_in_contact() {
     run(&mut w, 900.0);
     assert!(count(&w, EventKind::HullContact) > 0);
 }
+
+#[test]
+fn each_decision_is_an_event_of_the_run_log_with_its_rule_reason_and_counterpart() {
+    use narrows::record::mcap::inspect::inspect;
+    use narrows::record::mcap::{RecordOptions, Recorder};
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("head-on.mcap");
+    let mut w = head_on(&[RouteHelmSpec::default()]);
+    let mut rec = Recorder::create(&path, &RecordOptions::at_rate(2.0), &w.waterway).unwrap();
+    for _ in 0..8_000 {
+        w.step().unwrap();
+        rec.observe(&w).unwrap();
+    }
+    rec.finish().unwrap();
+    let i = inspect(&std::fs::read(&path).unwrap());
+    assert_eq!(i.events.get("narrows.decision"), Some(&2), "{:?}", i.events);
+    let texts: Vec<_> = i
+        .first_events
+        .iter()
+        .filter(|(_, t)| t.starts_with("decision:"))
+        .map(|(_, t)| t.as_str())
+        .collect();
+    for (own, other) in [("v0", "v1"), ("v1", "v0")] {
+        let head = format!("decision: {own} head_on (rule 14) with {other}: head_on: CPA");
+        assert!(
+            texts.iter().any(|t| t.starts_with(&head)),
+            "{head} in {texts:?}"
+        );
+    }
+}

@@ -187,6 +187,14 @@ impl Helm {
         }
     }
 
+    /// The collision-avoidance decisions made so far, in order.
+    pub fn decisions(&self) -> &[colreg::Decision] {
+        match self {
+            Helm::Route(r) => &r.avoider.decisions,
+            _ => &[],
+        }
+    }
+
     /// What the helmsman counts as a threat, if it avoids collisions.
     pub fn threat_params(&self) -> Option<&threat::ThreatParams> {
         match self {

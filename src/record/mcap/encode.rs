@@ -128,13 +128,16 @@ impl Recorder {
                     let tr = tracked[id].as_ref().expect("tracked on entry");
                     let behaviour = helm.behaviour();
                     let exceeded = v.validity.exceeded_slots();
+                    let decisions = helm.decisions().len();
                     *c = Change {
                         condition: conditions[i],
                         behaviour,
                         exceeded,
+                        decisions,
                         changed: conditions[i] != tr.condition
                             || behaviour != tr.behaviour
-                            || exceeded & !tr.validity_reported != 0,
+                            || exceeded & !tr.validity_reported != 0
+                            || decisions != tr.decisions_logged,
                     };
                     let xt = match helm {
                         Helm::Route(r) => r.cross_track_m,

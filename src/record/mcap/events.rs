@@ -8,7 +8,7 @@ use crate::error::Error;
 use crate::world::{EventKind, World};
 
 impl Recorder {
-    fn name(&self, id: usize) -> &str {
+    pub(super) fn name(&self, id: usize) -> &str {
         self.tracked
             .get(id)
             .and_then(|t| t.as_ref())

@@ -14,8 +14,9 @@
 //! - `/vessels/<id>/fix` (foxglove.LocationFix, coloured, with heading) and `/map/fairway`
 //!   (foxglove.GeoJSON), when the fairway has a geodetic origin;
 //! - `/events` (foxglove.Log): contacts, groundings and near misses at the step they start;
-//!   helm decisions (a change of behaviour) and validity exceedances (a model first outside
-//!   its fitted range) at the sample that sees them;
+//!   a change of behaviour and validity exceedances (a model first outside its fitted range)
+//!   at the sample that sees them; collision-avoidance decisions (their part, rule,
+//!   counterpart and reason) at the step they were taken, found at the sample after;
 //! - a metadata record `narrows` with the scenario, seed, version and git revision.
 //!
 //! Every message's log time, publish time and timestamp are the scenario's epoch plus the
@@ -118,6 +119,8 @@ struct Tracked {
     behaviour: Behaviour,
     /// The validity slots ([`Model::slot`]) already reported outside their box.
     validity_reported: u8,
+    /// The helmsman's collision-avoidance decisions already logged.
+    decisions_logged: usize,
     present: bool,
 }
 
@@ -128,6 +131,8 @@ struct Change {
     behaviour: Behaviour,
     /// The validity slots with an exceedance ([`crate::validity::ValidityTally::exceeded_slots`]).
     exceeded: u8,
+    /// The helmsman's decisions so far ([`crate::helm::Helm::decisions`]).
+    decisions: usize,
     /// The condition, behaviour or validity has changed since the last sample.
     changed: bool,
 }
@@ -402,6 +407,7 @@ impl Recorder {
                 condition: Condition::Normal,
                 behaviour: world.helms[i].behaviour(),
                 validity_reported: 0,
+                decisions_logged: 0,
                 present: true,
             });
         }
@@ -446,6 +452,7 @@ impl Recorder {
             tr.condition = condition;
             tr.behaviour = behaviour;
             tr.validity_reported |= exceeded;
+            let logged = std::mem::replace(&mut tr.decisions_logged, e.decisions);
             let v = &world.vessels[i];
             if condition != was_condition {
                 let (name, lpp, beam) = (tr.name.clone(), tr.lpp, tr.beam);
@@ -461,6 +468,18 @@ impl Recorder {
                     was_behaviour.name()
                 );
                 self.log_event(world.time, log::Level::Info, "helm", text)?;
+            }
+            // Each new decision at the step it was taken, with its rule, reason and counterpart.
+            for d in &world.helms[i].decisions()[logged..] {
+                let text = format!(
+                    "decision: {} {} ({}) with {}: {}",
+                    v.name,
+                    d.role.name(),
+                    d.rule,
+                    self.name(d.counterpart),
+                    d.reason
+                );
+                self.log_event(d.time_s, log::Level::Info, "decision", text)?;
             }
             let new = exceeded & !reported;
             for (m, e) in v.validity.exceeded() {
