@@ -3,8 +3,7 @@
 //! ([`super::threat`]).
 //!
 //! What the helmsman does, by its part in the encounter:
-//! - head-on (rule 14), or a close approach with no encounter class (rule 8): it moves to
-//!   starboard of its lane by what the CPA lacks of the passing distance (plus a beam,
+//! - head-on (rule 14): it moves to starboard of its lane by what the CPA lacks of the passing distance (plus a beam,
 //!   for the lag of the ship behind its guidance; head-on, half of it, as both alter), taken
 //!   up again while the threat lasts, so that two ships that both act each move by about half
 //!   and a ship whose counterpart does not act (rule 17(b)) moves by all of it; at most [`AvoidanceSpec::starboard_offset_b`]
@@ -15,8 +14,14 @@
 //! - give way in a crossing (rule 15): the same move to starboard (passing astern of the other
 //!   ship, not ahead), and its speed held to [`AvoidanceSpec::give_way_speed`] of its service
 //!   speed until then;
-//! - overtaking (rule 13, and rule 9(e): only by agreement in a narrow channel): it does not
-//!   pass. The keeping of distance to the ship ahead in its lane holds it back ([`super::route`]);
+//! - overtaking (rule 13, and rule 9(e): only by agreement in a narrow channel): where the
+//!   room to port of its lane holds the passing distance (plus a beam), it passes on the other
+//!   ship's port side, the agreement of rule 34(c) taken as given (the decision is logged as
+//!   the signal), and holds that move until it is well past (three times the time it took to
+//!   come up to the CPA). Where the reach is too narrow it does not pass: the keeping of
+//!   distance to the ship ahead in its lane holds it back ([`super::route`]);
+//! - a close pass with no encounter class (rule 8): away from the other ship, unless passing
+//!   it;
 //! - stand on (rule 17) and being overtaken: course and speed held.
 //!
 //! Every decision, a new part against a new counterpart, is kept with its rule and reason
@@ -143,6 +148,20 @@ impl Avoider {
         self.active
     }
 
+    /// Whether it is passing a ship it overtakes (moved, or moving, to port of its lane).
+    pub fn overtaking(&self) -> bool {
+        self.target_m < 0.0
+    }
+
+    /// Take up `by` m more of move, to starboard (positive) or port, within the most allowed.
+    fn move_by(&mut self, by: f64, a: &Avoidance) {
+        if by > 0.0 {
+            self.target_m = self.target_m.max(self.offset_m + by).min(a.max_offset_m);
+        } else if by < 0.0 {
+            self.target_m = self.target_m.min(self.offset_m + by).max(-a.max_offset_m);
+        }
+    }
+
     /// The part in force, if any.
     pub fn role(&self) -> Option<Role> {
         self.active
@@ -163,33 +182,63 @@ impl Avoider {
         now_s: f64,
         dt: f64,
     ) -> Orders {
+        // The room on each side: the toe less half the beam and the clearance.
+        let room = |side: Side| {
+            local
+                .banks
+                .iter()
+                .flatten()
+                .filter(|b| b.side == side)
+                .map(|b| b.distance_to_toe_m - 0.5 * beam - a.bank_clearance_m)
+                .fold(f64::INFINITY, f64::min)
+        };
         if let Some(s) = seen {
             let t = s.threat;
-            let acts = matches!(t.role, Role::HeadOn | Role::GiveWay | Role::None);
-            if acts {
-                // Head-on both alter (rule 14): each takes half of what is lacking, and takes
-                // half again while it still lacks (all of it if the other does nothing).
-                let share = if t.role == Role::HeadOn { 0.5 } else { 1.0 };
-                let lacking = share * (a.threat.passing_distance_m + beam - t.cpa.dcpa_m);
-                self.target_m = self
-                    .target_m
-                    .max(self.offset_m + lacking.max(0.0))
-                    .min(a.max_offset_m);
-                let until = now_s + t.cpa.tcpa_s.max(0.0) + a.clear_s;
-                self.hold_until_s = self.hold_until_s.max(until);
-                if t.role == Role::GiveWay {
-                    self.slow_until_s = self.slow_until_s.max(until);
+            let until = now_s + t.cpa.tcpa_s.max(0.0) + a.clear_s;
+            let lacking = a.threat.passing_distance_m + beam - t.cpa.dcpa_m;
+            // Overtaking in the same lane, the move to port that passes at the passing
+            // distance (plus the lag's beam).
+            let abreast = a.threat.passing_distance_m + beam;
+            let mut rule = t.role.rule();
+            match t.role {
+                // To starboard; head-on both alter (rule 14): each takes half of what is
+                // lacking, and half again while it still lacks (all of it if the other does
+                // nothing).
+                Role::HeadOn | Role::GiveWay => {
+                    let share = if t.role == Role::HeadOn { 0.5 } else { 1.0 };
+                    self.move_by(share * lacking, a);
+                    self.hold_until_s = self.hold_until_s.max(until);
+                    if t.role == Role::GiveWay {
+                        self.slow_until_s = self.slow_until_s.max(until);
+                    }
                 }
+                // A close pass with no class (rule 8): away from the other ship, unless it is
+                // being overtaken on this ship's starboard side.
+                Role::None if !self.overtaking() => {
+                    let away = if t.to_starboard { -1.0 } else { 1.0 };
+                    self.move_by(away * lacking, a);
+                    self.hold_until_s = self.hold_until_s.max(until);
+                }
+                // Overtaking where the reach has room to port for the passing distance: by
+                // agreement (rule 9(e), the signals of rule 34(c)), on the other's port side,
+                // held until it is passed (about as long again as it takes to come up).
+                Role::Overtaking if room(Side::Port) >= abreast + self.offset_m => {
+                    self.target_m = -abreast;
+                    let passed = now_s + 3.0 * t.cpa.tcpa_s.max(0.0) + a.clear_s;
+                    self.hold_until_s = self.hold_until_s.max(passed);
+                    rule = "rule 13, 34(c)(i)";
+                }
+                Role::Overtaking if !self.overtaking() => rule = "rule 9(e)",
+                _ => {}
             }
-            let new = self
-                .decisions
-                .last()
-                .is_none_or(|d| !self.active || d.counterpart != s.other_id || d.role != t.role);
+            let new = self.decisions.last().is_none_or(|d| {
+                !self.active || d.counterpart != s.other_id || d.role != t.role || d.rule != rule
+            });
             if new {
                 self.decisions.push(Decision {
                     time_s: now_s,
                     role: t.role,
-                    rule: t.role.rule(),
+                    rule,
                     counterpart: s.other_id,
                     reason: format!(
                         "{}: CPA {:.0} m in {:.0} s (range {:.0} m){}",
@@ -209,19 +258,14 @@ impl Avoider {
         } else if now_s >= self.hold_until_s && now_s >= self.slow_until_s {
             self.active = false;
         }
-        // The room to starboard: the toe less half the beam and the clearance, beyond the
-        // offset already taken.
-        let room = local
-            .banks
-            .iter()
-            .flatten()
-            .filter(|b| b.side == Side::Starboard)
-            .map(|b| b.distance_to_toe_m - 0.5 * beam - a.bank_clearance_m)
-            .fold(f64::INFINITY, f64::min);
         if now_s >= self.hold_until_s {
             self.target_m = 0.0;
         }
-        let target = self.target_m.min(self.offset_m + room.max(0.0));
+        // Never beyond the room on the side moved to.
+        let target = self
+            .target_m
+            .min(self.offset_m.max(0.0) + room(Side::Starboard).max(0.0))
+            .max(self.offset_m.min(0.0) - room(Side::Port).max(0.0));
         let step = a.offset_rate_m_s * dt;
         self.offset_m += (target - self.offset_m).clamp(-step, step);
         Orders {

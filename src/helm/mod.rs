@@ -100,10 +100,12 @@ pub enum Behaviour {
     StandingOn,
     /// Not overtaking the ship ahead: in a narrow channel only by agreement (rules 9(e), 13).
     HoldingBack,
+    /// Passing the ship ahead on its port side, the reach having room (rules 13, 34(c)).
+    Overtaking,
 }
 
 impl Behaviour {
-    pub const ALL: [Behaviour; 11] = [
+    pub const ALL: [Behaviour; 12] = [
         Behaviour::None,
         Behaviour::ConstantOrders,
         Behaviour::HeadingKeeping,
@@ -115,6 +117,7 @@ impl Behaviour {
         Behaviour::GivingWay,
         Behaviour::StandingOn,
         Behaviour::HoldingBack,
+        Behaviour::Overtaking,
     ];
 
     pub fn name(self) -> &'static str {
@@ -130,6 +133,7 @@ impl Behaviour {
             Behaviour::GivingWay => "giving way",
             Behaviour::StandingOn => "standing on",
             Behaviour::HoldingBack => "holding back",
+            Behaviour::Overtaking => "overtaking",
         }
     }
 }

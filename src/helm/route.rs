@@ -265,6 +265,7 @@ impl RouteFollower {
             self.behaviour = match role {
                 Role::GiveWay => Behaviour::GivingWay,
                 Role::HeadOn | Role::None => Behaviour::Avoiding,
+                Role::Overtaking if self.avoider.overtaking() => Behaviour::Overtaking,
                 Role::Overtaking => Behaviour::HoldingBack,
                 Role::StandOn | Role::Overtaken => Behaviour::StandingOn,
             };

@@ -183,6 +183,8 @@ pub struct Threat {
     pub cpa: Cpa,
     pub role: Role,
     pub in_domain: bool,
+    /// The other ship is to starboard of own's centreline.
+    pub to_starboard: bool,
 }
 
 impl Threat {
@@ -225,10 +227,13 @@ pub fn assess(
         return None;
     }
     let c = cpa(own.1, other.1);
+    let (o, t) = (own.0, other.0);
+    let starboard = o.starboard();
     Some(Threat {
         cpa: c,
-        role: role(own.0, other.0),
+        role: role(o, t),
         in_domain,
+        to_starboard: (t.x - o.x) * starboard.0 + (t.y - o.y) * starboard.1 > 0.0,
     })
 }
 

@@ -123,6 +123,49 @@ pub fn crossing(half_length_m: f64) -> Result<Fairway, InputError> {
     )
 }
 
+/// A straight two-way channel north from the origin: `narrow_m` long and `narrow_width_m`
+/// wide at the bottom, then `wide_m` long and [`CHANNEL_WIDTH_M`] wide, [`CHANNEL_DEPTH_M`]
+/// deep: a reach too narrow to overtake in, and one wide enough (set up by hand).
+pub fn narrows_then_wide(
+    narrow_m: f64,
+    narrow_width_m: f64,
+    wide_m: f64,
+) -> Result<Fairway, InputError> {
+    let node = |id: &str, kind, position| Node {
+        id: id.to_string(),
+        kind,
+        position,
+    };
+    let leg = |id: &str, from: &str, to: &str, width: f64| RawLeg {
+        id: id.to_string(),
+        from: from.to_string(),
+        to: to.to_string(),
+        points: Vec::new(),
+        bottom_width_m: width,
+        depth_m: CHANNEL_DEPTH_M,
+        left: Bank::Sloped { slope: 3.0 },
+        right: Bank::Sloped { slope: 3.0 },
+        speed_limit_kn: None,
+        traffic: LegTraffic::TwoWay,
+    };
+    Fairway::build(
+        "narrows-then-wide".into(),
+        "a narrow reach, then a wide one".into(),
+        None,
+        vec![
+            node("s", NodeKind::Entrance, [0.0, 0.0]),
+            node("m", NodeKind::Junction, [narrow_m, 0.0]),
+            node("n", NodeKind::Entrance, [narrow_m + wide_m, 0.0]),
+        ],
+        vec![
+            leg("narrow", "s", "m", narrow_width_m),
+            leg("wide", "m", "n", CHANNEL_WIDTH_M),
+        ],
+        "generated reaches",
+        &|node, i| format!("{}[{i}]", if node { "node" } else { "leg" }),
+    )
+}
+
 /// A world of `vessels` thesis ships on [`network`], all sailing.
 pub fn world(vessels: usize) -> Result<World, InputError> {
     world_with(vessels, &RouteHelmSpec::default())

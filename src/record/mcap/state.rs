@@ -36,6 +36,7 @@ pub enum HelmBehaviour {
     GivingWay,
     StandingOn,
     HoldingBack,
+    Overtaking,
 }
 
 impl From<Behaviour> for HelmBehaviour {
@@ -52,6 +53,7 @@ impl From<Behaviour> for HelmBehaviour {
             Behaviour::GivingWay => HelmBehaviour::GivingWay,
             Behaviour::StandingOn => HelmBehaviour::StandingOn,
             Behaviour::HoldingBack => HelmBehaviour::HoldingBack,
+            Behaviour::Overtaking => HelmBehaviour::Overtaking,
         }
     }
 }
