@@ -40,6 +40,49 @@ fn per_lane() -> usize {
     ((CHANNEL_LENGTH_M - 2.0 * END_MARGIN_M) / SPACING_M) as usize
 }
 
+fn node(id: impl Into<String>, kind: NodeKind, position: [f64; 2]) -> Node {
+    Node {
+        id: id.into(),
+        kind,
+        position,
+    }
+}
+
+/// A straight two-way leg `width_m` wide at the bottom, [`CHANNEL_DEPTH_M`] deep, its banks
+/// sloped 1 in 3.
+fn two_way_leg(id: impl Into<String>, from: &str, to: &str, width_m: f64) -> RawLeg {
+    RawLeg {
+        id: id.into(),
+        from: from.to_string(),
+        to: to.to_string(),
+        points: Vec::new(),
+        bottom_width_m: width_m,
+        depth_m: CHANNEL_DEPTH_M,
+        left: Bank::Sloped { slope: 3.0 },
+        right: Bank::Sloped { slope: 3.0 },
+        speed_limit_kn: None,
+        traffic: LegTraffic::TwoWay,
+    }
+}
+
+/// A generated fairway of `nodes` and `legs`, named `name`.
+fn generated(
+    name: &str,
+    description: String,
+    nodes: Vec<Node>,
+    legs: Vec<RawLeg>,
+) -> Result<Fairway, InputError> {
+    Fairway::build(
+        name.into(),
+        description,
+        None,
+        nodes,
+        legs,
+        &format!("generated {name}"),
+        &|node, i| format!("{}[{i}]", if node { "node" } else { "leg" }),
+    )
+}
+
 /// The field of channels that holds `vessels` ships.
 pub fn network(vessels: usize) -> Result<Fairway, InputError> {
     let channels = vessels.div_ceil(2 * per_lane()).max(1);
@@ -48,33 +91,20 @@ pub fn network(vessels: usize) -> Result<Fairway, InputError> {
     for c in 0..channels {
         let east = c as f64 * CHANNEL_SPACING_M;
         for (end, north) in [("s", 0.0), ("n", CHANNEL_LENGTH_M)] {
-            nodes.push(Node {
-                id: format!("c{c}-{end}"),
-                kind: NodeKind::Entrance,
-                position: [north, east],
-            });
+            nodes.push(node(
+                format!("c{c}-{end}"),
+                NodeKind::Entrance,
+                [north, east],
+            ));
         }
-        legs.push(RawLeg {
-            id: format!("c{c}"),
-            from: format!("c{c}-s"),
-            to: format!("c{c}-n"),
-            points: Vec::new(),
-            bottom_width_m: CHANNEL_WIDTH_M,
-            depth_m: CHANNEL_DEPTH_M,
-            left: Bank::Sloped { slope: 3.0 },
-            right: Bank::Sloped { slope: 3.0 },
-            speed_limit_kn: None,
-            traffic: LegTraffic::TwoWay,
-        });
+        let (from, to) = (format!("c{c}-s"), format!("c{c}-n"));
+        legs.push(two_way_leg(format!("c{c}"), &from, &to, CHANNEL_WIDTH_M));
     }
-    Fairway::build(
-        "generated".into(),
+    generated(
+        "network",
         format!("{channels} parallel two-way channels"),
-        None,
         nodes,
         legs,
-        "generated network",
-        &|node, i| format!("{}[{i}]", if node { "node" } else { "leg" }),
     )
 }
 
@@ -82,44 +112,24 @@ pub fn network(vessels: usize) -> Result<Fairway, InputError> {
 /// one east-west, each [`CHANNEL_WIDTH_M`] wide at the bottom, [`CHANNEL_DEPTH_M`] deep and
 /// `half_length_m` from the junction to each entrance: a crossing set up by hand.
 pub fn crossing(half_length_m: f64) -> Result<Fairway, InputError> {
-    let node = |id: &str, kind, position| Node {
-        id: id.to_string(),
-        kind,
-        position,
-    };
     let h = half_length_m;
-    let nodes = vec![
-        node("j", NodeKind::Junction, [0.0, 0.0]),
-        node("s", NodeKind::Entrance, [-h, 0.0]),
-        node("n", NodeKind::Entrance, [h, 0.0]),
-        node("w", NodeKind::Entrance, [0.0, -h]),
-        node("e", NodeKind::Entrance, [0.0, h]),
-    ];
-    let leg = |id: &str, from: &str, to: &str| RawLeg {
-        id: id.to_string(),
-        from: from.to_string(),
-        to: to.to_string(),
-        points: Vec::new(),
-        bottom_width_m: CHANNEL_WIDTH_M,
-        depth_m: CHANNEL_DEPTH_M,
-        left: Bank::Sloped { slope: 3.0 },
-        right: Bank::Sloped { slope: 3.0 },
-        speed_limit_kn: None,
-        traffic: LegTraffic::TwoWay,
-    };
-    Fairway::build(
-        "crossing".into(),
+    let w = CHANNEL_WIDTH_M;
+    generated(
+        "crossing",
         "two channels crossing at right angles".into(),
-        None,
-        nodes,
         vec![
-            leg("sj", "s", "j"),
-            leg("jn", "j", "n"),
-            leg("wj", "w", "j"),
-            leg("je", "j", "e"),
+            node("j", NodeKind::Junction, [0.0, 0.0]),
+            node("s", NodeKind::Entrance, [-h, 0.0]),
+            node("n", NodeKind::Entrance, [h, 0.0]),
+            node("w", NodeKind::Entrance, [0.0, -h]),
+            node("e", NodeKind::Entrance, [0.0, h]),
         ],
-        "generated crossing",
-        &|node, i| format!("{}[{i}]", if node { "node" } else { "leg" }),
+        vec![
+            two_way_leg("sj", "s", "j", w),
+            two_way_leg("jn", "j", "n", w),
+            two_way_leg("wj", "w", "j", w),
+            two_way_leg("je", "j", "e", w),
+        ],
     )
 }
 
@@ -131,38 +141,18 @@ pub fn narrows_then_wide(
     narrow_width_m: f64,
     wide_m: f64,
 ) -> Result<Fairway, InputError> {
-    let node = |id: &str, kind, position| Node {
-        id: id.to_string(),
-        kind,
-        position,
-    };
-    let leg = |id: &str, from: &str, to: &str, width: f64| RawLeg {
-        id: id.to_string(),
-        from: from.to_string(),
-        to: to.to_string(),
-        points: Vec::new(),
-        bottom_width_m: width,
-        depth_m: CHANNEL_DEPTH_M,
-        left: Bank::Sloped { slope: 3.0 },
-        right: Bank::Sloped { slope: 3.0 },
-        speed_limit_kn: None,
-        traffic: LegTraffic::TwoWay,
-    };
-    Fairway::build(
-        "narrows-then-wide".into(),
+    generated(
+        "reaches",
         "a narrow reach, then a wide one".into(),
-        None,
         vec![
             node("s", NodeKind::Entrance, [0.0, 0.0]),
             node("m", NodeKind::Junction, [narrow_m, 0.0]),
             node("n", NodeKind::Entrance, [narrow_m + wide_m, 0.0]),
         ],
         vec![
-            leg("narrow", "s", "m", narrow_width_m),
-            leg("wide", "m", "n", CHANNEL_WIDTH_M),
+            two_way_leg("narrow", "s", "m", narrow_width_m),
+            two_way_leg("wide", "m", "n", CHANNEL_WIDTH_M),
         ],
-        "generated reaches",
-        &|node, i| format!("{}[{i}]", if node { "node" } else { "leg" }),
     )
 }
 
