@@ -143,11 +143,6 @@ pub struct Avoider {
 }
 
 impl Avoider {
-    /// Whether a decision is in force.
-    pub fn active(&self) -> bool {
-        self.active
-    }
-
     /// Whether it is passing a ship it overtakes (moved, or moving, to port of its lane).
     pub fn overtaking(&self) -> bool {
         self.target_m < 0.0
