@@ -180,6 +180,13 @@ fn bad_traffic_input_names_the_field() {
             ),
             "rule",
         ),
+        (
+            hour.replace(
+                "speed_kn = 12.0",
+                "speed_kn = 12.0\navoidance = { horizon_s = 0.0 }",
+            ),
+            "traffic.fleet[1].avoidance.horizon_s",
+        ),
     ];
     for (text, field) in cases {
         let e = input_error(&text);
@@ -408,4 +415,30 @@ to = [{ node = "b" }]
     );
     assert!(!out.exists(), "nothing written");
     std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn a_fleet_entry_with_avoidance_off_sails_as_the_whole_traffic_with_it_off() {
+    // Every type a rule-breaker by its own avoidance table, or the traffic's turned off: the
+    // same traffic, event for event.
+    let base = hour_text();
+    let by_entry = base.replace(
+        "speed_kn = 10.0",
+        "speed_kn = 10.0\navoidance = { enabled = false }",
+    );
+    let by_entry = by_entry.replace(
+        "speed_kn = 12.0",
+        "speed_kn = 12.0\navoidance = { enabled = false }",
+    );
+    let by_traffic = base.replace(
+        "[output]",
+        "[traffic.helm.avoidance]\nenabled = false\n\n[output]",
+    );
+    let a = harbour(&by_entry).unwrap().run_traffic().unwrap();
+    let b = harbour(&by_traffic).unwrap().run_traffic().unwrap();
+    assert!(a.tracks_csv == b.tracks_csv, "the tracks differ");
+    assert_eq!(events_csv(&a.traffic), events_csv(&b.traffic));
+    // And with avoidance on, the traffic sails otherwise.
+    let c = harbour(&base).unwrap().run_traffic().unwrap();
+    assert!(a.tracks_csv != c.tracks_csv, "avoidance changed nothing");
 }

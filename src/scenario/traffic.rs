@@ -37,6 +37,7 @@
 //! name = "coaster"                 # label (default: the ship's name)
 //! weight = 3.0                     # share of the mix (default 1)
 //! speed_kn = 10.0                  # service speed (default: the ship's design speed)
+//! avoidance = { enabled = false }  # this type's own [traffic.helm.avoidance] (a rule-breaker)
 //!
 //! [[traffic.arrivals]]
 //! at = "sea"                       # the node they enter at: an entrance, or a berth
@@ -50,6 +51,7 @@ use serde::{Deserialize, Serialize};
 use super::Scenario;
 use crate::error::{Checker, Error, InputError};
 use crate::fairway::route::{self, Cost};
+use crate::helm::colreg::AvoidanceSpec;
 use crate::helm::route::RouteHelmSpec;
 use crate::ship::ModelOptions;
 use crate::traffic::{FleetEntry, Process, Setup, Stream, Traffic};
@@ -82,6 +84,35 @@ pub struct FleetSpec {
     pub weight: f64,
     #[serde(default)]
     pub speed_kn: Option<f64>,
+    /// This type's own collision avoidance, in place of `[traffic.helm.avoidance]` (the
+    /// fields it leaves out take the defaults). `{ enabled = false }` makes a rule-breaker.
+    #[serde(default)]
+    pub avoidance: Option<AvoidanceSpec>,
+}
+
+/// The avoidance settings at `field` are usable: positive, non-negative, a share.
+fn check_avoidance(c: &Checker, field: &str, a: &AvoidanceSpec) -> Result<(), InputError> {
+    for (k, v) in [
+        ("passing_distance_b", a.passing_distance_b),
+        ("horizon_s", a.horizon_s),
+        ("offset_rate_m_s", a.offset_rate_m_s),
+    ] {
+        c.positive(&format!("{field}.{k}"), v)?;
+    }
+    for (k, v) in [
+        ("starboard_offset_b", a.starboard_offset_b),
+        ("bank_clearance_b", a.bank_clearance_b),
+        ("clear_s", a.clear_s),
+    ] {
+        c.non_negative(&format!("{field}.{k}"), v)?;
+    }
+    c.within(
+        &format!("{field}.give_way_speed"),
+        a.give_way_speed,
+        0.0,
+        1.0,
+    )?;
+    Ok(())
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -151,27 +182,7 @@ impl Scenario {
         ] {
             c.positive(&format!("traffic.helm.{k}"), v)?;
         }
-        let a = &h.avoidance;
-        for (k, v) in [
-            ("passing_distance_b", a.passing_distance_b),
-            ("horizon_s", a.horizon_s),
-            ("offset_rate_m_s", a.offset_rate_m_s),
-        ] {
-            c.positive(&format!("traffic.helm.avoidance.{k}"), v)?;
-        }
-        for (k, v) in [
-            ("starboard_offset_b", a.starboard_offset_b),
-            ("bank_clearance_b", a.bank_clearance_b),
-            ("clear_s", a.clear_s),
-        ] {
-            c.non_negative(&format!("traffic.helm.avoidance.{k}"), v)?;
-        }
-        c.within(
-            "traffic.helm.avoidance.give_way_speed",
-            a.give_way_speed,
-            0.0,
-            1.0,
-        )?;
+        check_avoidance(&c, "traffic.helm.avoidance", &h.avoidance)?;
         if spec.fleet.is_empty() {
             return Err(InputError::new(
                 src,
@@ -200,10 +211,14 @@ impl Scenario {
                 )
                 .into());
             }
+            if let Some(a) = &e.avoidance {
+                check_avoidance(&c, &k("avoidance"), a)?;
+            }
             fleet.push(FleetEntry {
                 name,
                 service_speed_m_s: e.speed_kn.map_or(ship.design_speed, kn_to_ms),
                 ship,
+                avoidance: e.avoidance,
             });
         }
         if spec.arrivals.is_empty() {

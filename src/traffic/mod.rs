@@ -48,6 +48,8 @@ pub struct FleetEntry {
     pub name: String,
     pub ship: Arc<Ship>,
     pub service_speed_m_s: f64,
+    /// This type's own collision avoidance, in place of the traffic's.
+    pub avoidance: Option<crate::helm::colreg::AvoidanceSpec>,
 }
 
 /// One vessel's transit, from its arrival to its destination.
@@ -221,7 +223,13 @@ impl Traffic {
         let params = setup
             .fleet
             .iter()
-            .map(|e| Arc::new(RouteParams::new(&setup.helm, e.ship.lpp, e.ship.beam)))
+            .map(|e| {
+                let mut helm = setup.helm;
+                if let Some(a) = e.avoidance {
+                    helm.avoidance = a;
+                }
+                Arc::new(RouteParams::new(&helm, e.ship.lpp, e.ship.beam))
+            })
             .collect();
         Ok(Traffic {
             world,
