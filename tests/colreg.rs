@@ -265,3 +265,41 @@ fn the_overtaker_holds_back_in_the_narrow_reach_and_passes_by_agreement_in_the_w
     // It is ahead at the end.
     assert!(w.vessels[0].state[0] > w.vessels[1].state[0] + 240.0);
 }
+
+#[test]
+fn in_shallow_water_the_speed_is_held_to_what_leaves_the_net_under_keel_clearance() {
+    use narrows::helm::colreg::safe_speed_m_s;
+    // A ship of T = 8.7 m alone in a 10 m channel (H/T 1.15), bidden to sail at 5 m/s.
+    let run_at = |depth_m: f64, helm: RouteHelmSpec| {
+        let fairway = bench::straight(8_000.0, depth_m).unwrap();
+        let ship = [([500.0, 100.0], [7_500.0, 100.0])];
+        let mut w = bench::sailing_on(fairway, 1, ship.into_iter(), &[helm]).unwrap();
+        for _ in 0..6_000 {
+            w.step().unwrap();
+        }
+        (w.vessels[0].state[3], w.helms[0].behaviour().name())
+    };
+    let helm = RouteHelmSpec::default();
+    let (u, behaviour) = run_at(10.0, helm);
+    // Barrass's safe speed at the ship's blockage there, worked out independently: Cb 0.7
+    // (the thesis ship), S = B T / (W H) with the 400 m channel's section, K = 1 at so small
+    // a blockage; 1.3 m under the keel at rest less 0.87 m (0.1 T) leaves 0.43 m of squat:
+    // V = sqrt(100 x 0.43 / 0.7) = 7.84 kn.
+    let expected = narrows::units::kn_to_ms((100.0 * (1.3 - 0.87) / 0.7_f64).sqrt());
+    let safe = safe_speed_m_s(0.7, 0.05, 1.3, 0.87);
+    assert!((safe - expected).abs() < 1e-9, "{safe} against {expected}");
+    assert!(
+        (u - expected).abs() < 0.05 * expected,
+        "{u:.2} m/s, safe {expected:.2}"
+    );
+    assert_eq!(behaviour, "safe speed");
+    // In 12 m (H/T 1.38) the safe speed is above 5 m/s: it sails on at 5 m/s.
+    let (u, behaviour) = run_at(12.0, helm);
+    assert!((u - 5.0).abs() < 0.1, "{u:.2} m/s");
+    assert_eq!(behaviour, "following route");
+    // A rule-breaker keeps its 5 m/s in the 10 m channel.
+    let mut breaks = helm;
+    breaks.avoidance.enabled = false;
+    let (u, _) = run_at(10.0, breaks);
+    assert!(u > 4.8, "{u:.2} m/s");
+}

@@ -57,6 +57,10 @@ pub struct AvoidanceSpec {
     pub give_way_speed: f64,
     /// The move is held this long after the CPA, s.
     pub clear_s: f64,
+    /// Safe speed (rule 6(b)(vi), the draught against the depth): the speed is held to what
+    /// leaves this much net under-keel clearance, in own draughts, below Barrass's maximum
+    /// squat ([`safe_speed_m_s`]). 0 turns it off.
+    pub safe_ukc_t: f64,
 }
 
 impl Default for AvoidanceSpec {
@@ -70,8 +74,21 @@ impl Default for AvoidanceSpec {
             offset_rate_m_s: 1.5,
             give_way_speed: 0.5,
             clear_s: 30.0,
+            safe_ukc_t: 0.1,
         }
     }
+}
+
+/// The least speed the safe speed asks for, m/s: steerage way (2 kn).
+pub const STEERAGE_M_S: f64 = 1.028_9;
+
+/// The speed at which Barrass's maximum squat (formulas.md, B3: K Cb V_kn^2 / 100, K from the
+/// blockage) leaves `ukc_m` of clearance under a keel `clearance_m` above the bottom at rest
+/// (depth less draught), and never below steerage way.
+pub fn safe_speed_m_s(block_coefficient: f64, blockage: f64, clearance_m: f64, ukc_m: f64) -> f64 {
+    let k = crate::interaction::squat::barrass::k_factor(blockage);
+    let squat_m = (clearance_m - ukc_m).max(0.0);
+    crate::units::kn_to_ms((100.0 * squat_m / (k * block_coefficient)).sqrt()).max(STEERAGE_M_S)
 }
 
 /// [`AvoidanceSpec`] for a ship of given length and beam, in SI units.
@@ -83,14 +100,17 @@ pub struct Avoidance {
     pub offset_rate_m_s: f64,
     pub give_way_speed: f64,
     pub clear_s: f64,
+    /// Net under-keel clearance kept by the safe speed, m (0: off).
+    pub safe_ukc_m: f64,
 }
 
 impl Avoidance {
-    /// The settings of `spec` for a ship of `lpp` x `beam` m, or none if avoidance is off.
+    /// The settings of `spec` for a ship of `lpp` x `beam` m drawing `draught` m, or none if
+    /// avoidance is off.
     /// The perception range is the world's: the farthest two ships of this length see each
     /// other end on (their broad-phase boxes, each reaching [`PERCEPTION_AHEAD_L`] ahead and
     /// [`INTERACTION_RANGE_L`] around: 11 L).
-    pub fn new(spec: &AvoidanceSpec, lpp: f64, beam: f64) -> Option<Avoidance> {
+    pub fn new(spec: &AvoidanceSpec, lpp: f64, beam: f64, draught: f64) -> Option<Avoidance> {
         spec.enabled.then_some(Avoidance {
             threat: ThreatParams {
                 perception_range_m: 2.0 * (INTERACTION_RANGE_L + PERCEPTION_AHEAD_L + 0.5) * lpp,
@@ -102,6 +122,7 @@ impl Avoidance {
             offset_rate_m_s: spec.offset_rate_m_s,
             give_way_speed: spec.give_way_speed,
             clear_s: spec.clear_s,
+            safe_ukc_m: spec.safe_ukc_t * draught,
         })
     }
 }

@@ -102,10 +102,13 @@ pub enum Behaviour {
     HoldingBack,
     /// Passing the ship ahead on its port side, the reach having room (rules 13, 34(c)).
     Overtaking,
+    /// Slowed for the depth: the speed whose squat leaves the net under-keel clearance
+    /// (rule 6(b)(vi), [`colreg::safe_speed_m_s`]).
+    SafeSpeed,
 }
 
 impl Behaviour {
-    pub const ALL: [Behaviour; 12] = [
+    pub const ALL: [Behaviour; 13] = [
         Behaviour::None,
         Behaviour::ConstantOrders,
         Behaviour::HeadingKeeping,
@@ -118,6 +121,7 @@ impl Behaviour {
         Behaviour::StandingOn,
         Behaviour::HoldingBack,
         Behaviour::Overtaking,
+        Behaviour::SafeSpeed,
     ];
 
     pub fn name(self) -> &'static str {
@@ -134,6 +138,7 @@ impl Behaviour {
             Behaviour::StandingOn => "standing on",
             Behaviour::HoldingBack => "holding back",
             Behaviour::Overtaking => "overtaking",
+            Behaviour::SafeSpeed => "safe speed",
         }
     }
 }

@@ -19,7 +19,7 @@ use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 
 use super::Behaviour;
-use super::colreg::{Avoidance, AvoidanceSpec, Avoider};
+use super::colreg::{Avoidance, AvoidanceSpec, Avoider, safe_speed_m_s};
 use super::los::{Los, Track};
 use super::pd::HeadingKeeper;
 use super::speed::{self, SpeedPi};
@@ -131,8 +131,9 @@ pub struct RouteParams {
 }
 
 impl RouteParams {
-    /// The settings of `spec` for a ship of length `lpp` m and beam `beam` m.
-    pub fn new(spec: &RouteHelmSpec, lpp: f64, beam: f64) -> RouteParams {
+    /// The settings of `spec` for a ship of length `lpp` m, beam `beam` m and draught
+    /// `draught` m.
+    pub fn new(spec: &RouteHelmSpec, lpp: f64, beam: f64, draught: f64) -> RouteParams {
         RouteParams {
             los: Los {
                 lookahead_m: spec.lookahead_l * lpp,
@@ -145,7 +146,7 @@ impl RouteParams {
             slow_down_m: spec.slow_down_l * lpp,
             follow_gap_m: spec.follow_gap_l * lpp,
             follow_time_s: spec.follow_time_s,
-            avoidance: Avoidance::new(&spec.avoidance, lpp, beam),
+            avoidance: Avoidance::new(&spec.avoidance, lpp, beam, draught),
         }
     }
 }
@@ -260,6 +261,23 @@ impl RouteFollower {
         }
         if let Some(cap) = avoid.and_then(|o| o.speed_cap_m_s) {
             u_d = u_d.min(cap);
+        }
+        // Safe speed for the depth (rule 6): what leaves the net UKC below Barrass's squat.
+        if let Some(a) = &p.avoidance
+            && a.safe_ukc_m > 0.0
+            && felt.local.depth_m.is_finite()
+        {
+            let input = v.squat_input();
+            let safe = safe_speed_m_s(
+                v.ship.block_coefficient,
+                crate::interaction::squat::blockage(&input, false),
+                felt.local.depth_m - v.ship.draught,
+                a.safe_ukc_m,
+            );
+            if safe < u_d {
+                u_d = safe;
+                self.behaviour = Behaviour::SafeSpeed;
+            }
         }
         if let Some(role) = self.avoider.role() {
             self.behaviour = match role {

@@ -31,6 +31,7 @@
 //! offset_rate_m_s = 1.5            # how fast the offset is taken up and given back
 //! give_way_speed = 0.5             # a give-way vessel's speed, share of its service speed
 //! clear_s = 30.0                   # the move is held this long after the CPA
+//! safe_ukc_t = 0.1                 # safe speed: net UKC kept below Barrass's squat, draughts (0: off)
 //!
 //! [[traffic.fleet]]
 //! ship = "thesis"                  # bundled name or ship file
@@ -103,6 +104,7 @@ fn check_avoidance(c: &Checker, field: &str, a: &AvoidanceSpec) -> Result<(), In
         ("starboard_offset_b", a.starboard_offset_b),
         ("bank_clearance_b", a.bank_clearance_b),
         ("clear_s", a.clear_s),
+        ("safe_ukc_t", a.safe_ukc_t),
     ] {
         c.non_negative(&format!("{field}.{k}"), v)?;
     }

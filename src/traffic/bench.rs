@@ -51,13 +51,24 @@ fn node(id: impl Into<String>, kind: NodeKind, position: [f64; 2]) -> Node {
 /// A straight two-way leg `width_m` wide at the bottom, [`CHANNEL_DEPTH_M`] deep, its banks
 /// sloped 1 in 3.
 fn two_way_leg(id: impl Into<String>, from: &str, to: &str, width_m: f64) -> RawLeg {
+    two_way_leg_deep(id, from, to, width_m, CHANNEL_DEPTH_M)
+}
+
+/// [`two_way_leg`] `depth_m` deep.
+fn two_way_leg_deep(
+    id: impl Into<String>,
+    from: &str,
+    to: &str,
+    width_m: f64,
+    depth_m: f64,
+) -> RawLeg {
     RawLeg {
         id: id.into(),
         from: from.to_string(),
         to: to.to_string(),
         points: Vec::new(),
         bottom_width_m: width_m,
-        depth_m: CHANNEL_DEPTH_M,
+        depth_m,
         left: Bank::Sloped { slope: 3.0 },
         right: Bank::Sloped { slope: 3.0 },
         speed_limit_kn: None,
@@ -133,6 +144,20 @@ pub fn crossing(half_length_m: f64) -> Result<Fairway, InputError> {
     )
 }
 
+/// A straight two-way channel north from the origin, `length_m` long, [`CHANNEL_WIDTH_M`]
+/// wide at the bottom and `depth_m` deep (set up by hand: the water's depth against a ship).
+pub fn straight(length_m: f64, depth_m: f64) -> Result<Fairway, InputError> {
+    generated(
+        "straight",
+        format!("a straight channel {depth_m} m deep"),
+        vec![
+            node("s", NodeKind::Entrance, [0.0, 0.0]),
+            node("n", NodeKind::Entrance, [length_m, 0.0]),
+        ],
+        vec![two_way_leg_deep("c", "s", "n", CHANNEL_WIDTH_M, depth_m)],
+    )
+}
+
 /// A straight two-way channel north from the origin: `narrow_m` long and `narrow_width_m`
 /// wide at the bottom, then `wide_m` long and [`CHANNEL_WIDTH_M`] wide, [`CHANNEL_DEPTH_M`]
 /// deep: a reach too narrow to overtake in, and one wide enough (set up by hand).
@@ -192,7 +217,7 @@ pub fn sailing(
     sailing_on(network(vessels)?, vessels, ships, helms)
 }
 
-/// [`sailing`] on `fairway`, whose legs are all [`CHANNEL_DEPTH_M`] deep.
+/// [`sailing`] on `fairway`, whose legs are all as deep as the water at the first ship's start.
 pub fn sailing_on(
     fairway: Fairway,
     vessels: usize,
@@ -247,7 +272,7 @@ pub fn sailing_on(
     }
     let params: Vec<_> = helms
         .iter()
-        .map(|h| Arc::new(RouteParams::new(h, ship.lpp, ship.beam)))
+        .map(|h| Arc::new(RouteParams::new(h, ship.lpp, ship.beam, ship.draught)))
         .collect();
     let mut vs = Vec::with_capacity(vessels);
     let mut helms = Vec::with_capacity(vessels);

@@ -228,7 +228,12 @@ impl Traffic {
                 if let Some(a) = e.avoidance {
                     helm.avoidance = a;
                 }
-                Arc::new(RouteParams::new(&helm, e.ship.lpp, e.ship.beam))
+                Arc::new(RouteParams::new(
+                    &helm,
+                    e.ship.lpp,
+                    e.ship.beam,
+                    e.ship.draught,
+                ))
             })
             .collect();
         Ok(Traffic {

@@ -37,6 +37,7 @@ pub enum HelmBehaviour {
     StandingOn,
     HoldingBack,
     Overtaking,
+    SafeSpeed,
 }
 
 impl From<Behaviour> for HelmBehaviour {
@@ -54,6 +55,7 @@ impl From<Behaviour> for HelmBehaviour {
             Behaviour::StandingOn => HelmBehaviour::StandingOn,
             Behaviour::HoldingBack => HelmBehaviour::HoldingBack,
             Behaviour::Overtaking => HelmBehaviour::Overtaking,
+            Behaviour::SafeSpeed => HelmBehaviour::SafeSpeed,
         }
     }
 }
