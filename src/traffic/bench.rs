@@ -7,9 +7,11 @@
 //! [`CHANNEL_SPACING_M`] apart so that the channels do not see each other. Thesis ships sail
 //! both lanes (a quarter width to starboard of the centreline) at 5 m/s with the route
 //! helmsman, one every [`SPACING_M`] along each lane, the two lanes staggered by half of that.
-//! Each ship then has on average about four others within the broad phase's range (the two
+//! Each ship then has on average about four others within the interaction range (the two
 //! next in its lane and two or three meeting in the other), the density of a busy port
-//! (issue 5: at most five); [`Stats`] counts them.
+//! (issue 5: at most five), and about six within the broad phase's reach, which stretches
+//! ahead for the helmsmen's perception ([`crate::world::broad_phase::PERCEPTION_AHEAD_L`]);
+//! [`Stats`] counts the latter.
 
 use std::sync::Arc;
 
