@@ -31,6 +31,8 @@ use serde::{Deserialize, Serialize};
 
 use super::threat::{Role, Seen, ThreatParams};
 use crate::interaction::bank::Side;
+use crate::interaction::squat::barrass;
+use crate::ship::Vessel;
 use crate::water::Local;
 use crate::world::broad_phase::{INTERACTION_RANGE_L, PERCEPTION_AHEAD_L};
 
@@ -86,9 +88,30 @@ pub const STEERAGE_M_S: f64 = 1.028_9;
 /// blockage) leaves `ukc_m` of clearance under a keel `clearance_m` above the bottom at rest
 /// (depth less draught), and never below steerage way.
 pub fn safe_speed_m_s(block_coefficient: f64, blockage: f64, clearance_m: f64, ukc_m: f64) -> f64 {
-    let k = crate::interaction::squat::barrass::k_factor(blockage);
+    let k = barrass::k_factor(blockage);
+    safe_speed_at_k(block_coefficient, k, clearance_m, ukc_m)
+}
+
+fn safe_speed_at_k(block_coefficient: f64, k: f64, clearance_m: f64, ukc_m: f64) -> f64 {
     let squat_m = (clearance_m - ukc_m).max(0.0);
     crate::units::kn_to_ms((100.0 * squat_m / (k * block_coefficient)).sqrt()).max(STEERAGE_M_S)
+}
+
+/// The safe speed of `v` in water `depth_m` deep, if it is below the desired `u_m_s` (rule
+/// 6(b)(vi)); none with the safe speed off. Every vessel asks every step: below the speed
+/// that is safe at the largest blockage factor ([`barrass::K_MAX`]) the cap cannot bind, and
+/// the blockage is not worked out.
+pub fn safe_speed_cap(a: &Avoidance, v: &Vessel, depth_m: f64, u_m_s: f64) -> Option<f64> {
+    if a.safe_ukc_m <= 0.0 || !depth_m.is_finite() {
+        return None;
+    }
+    let (cb, clearance) = (v.ship.block_coefficient, depth_m - v.ship.draught);
+    if u_m_s <= safe_speed_at_k(cb, barrass::K_MAX, clearance, a.safe_ukc_m) {
+        return None;
+    }
+    let blockage = crate::interaction::squat::blockage(&v.squat_input(), false);
+    let safe = safe_speed_m_s(cb, blockage, clearance, a.safe_ukc_m);
+    (safe < u_m_s).then_some(safe)
 }
 
 /// [`AvoidanceSpec`] for a ship of given length and beam, in SI units.

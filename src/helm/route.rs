@@ -19,7 +19,7 @@ use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 
 use super::Behaviour;
-use super::colreg::{Avoidance, AvoidanceSpec, Avoider, safe_speed_m_s};
+use super::colreg::{Avoidance, AvoidanceSpec, Avoider, safe_speed_cap};
 use super::los::{Los, Track};
 use super::pd::HeadingKeeper;
 use super::speed::{self, SpeedPi};
@@ -263,21 +263,12 @@ impl RouteFollower {
             u_d = u_d.min(cap);
         }
         // Safe speed for the depth (rule 6): what leaves the net UKC below Barrass's squat.
-        if let Some(a) = &p.avoidance
-            && a.safe_ukc_m > 0.0
-            && felt.local.depth_m.is_finite()
+        if let Some(safe) = p
+            .avoidance
+            .and_then(|a| safe_speed_cap(&a, v, felt.local.depth_m, u_d))
         {
-            let input = v.squat_input();
-            let safe = safe_speed_m_s(
-                v.ship.block_coefficient,
-                crate::interaction::squat::blockage(&input, false),
-                felt.local.depth_m - v.ship.draught,
-                a.safe_ukc_m,
-            );
-            if safe < u_d {
-                u_d = safe;
-                self.behaviour = Behaviour::SafeSpeed;
-            }
+            u_d = safe;
+            self.behaviour = Behaviour::SafeSpeed;
         }
         if let Some(role) = self.avoider.role() {
             self.behaviour = match role {

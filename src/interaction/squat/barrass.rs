@@ -48,9 +48,12 @@ pub fn width_of_influence_m(block_coefficient: f64, beam_m: f64) -> f64 {
     (7.7 + 20.0 * (1.0 - block_coefficient).powi(2)) * beam_m
 }
 
-/// Barrass's blockage factor K = 5.74 S^0.76, clipped to 1 <= K <= 2.
+/// The largest blockage factor K.
+pub const K_MAX: f64 = 2.0;
+
+/// Barrass's blockage factor K = 5.74 S^0.76, clipped to 1 <= K <= [`K_MAX`].
 pub fn k_factor(blockage: f64) -> f64 {
-    (5.74 * blockage.powf(0.76)).clamp(1.0, 2.0)
+    (5.74 * blockage.powf(0.76)).clamp(1.0, K_MAX)
 }
 
 /// B3 with a given blockage S: (delta_max m, K).
