@@ -2,7 +2,6 @@
 //! 12 m deep, thesis ships of 120 x 26 m at 5 m/s): the rules fire, the ships pass at the
 //! passing distance aimed for, and without the rules the same encounter ends in contact.
 
-use narrows::helm::Helm;
 use narrows::helm::route::RouteHelmSpec;
 use narrows::helm::threat::Role;
 use narrows::traffic::bench;
@@ -32,15 +31,11 @@ fn count(w: &World, kind: EventKind) -> usize {
 }
 
 fn decisions(w: &World, k: usize) -> Vec<(Role, &'static str, usize)> {
-    match &w.helms[k] {
-        Helm::Route(r) => r
-            .avoider
-            .decisions
-            .iter()
-            .map(|d| (d.role, d.rule, d.counterpart))
-            .collect(),
-        _ => panic!("a route helmsman"),
-    }
+    w.helms[k]
+        .decisions()
+        .iter()
+        .filter_map(|d| Some((d.role()?, d.rule, d.counterpart?)))
+        .collect()
 }
 
 /// Two ships on the channel's centreline, 4 km apart, heading for each other: the first
@@ -211,59 +206,6 @@ fn each_decision_is_an_event_of_the_run_log_with_its_rule_reason_and_counterpart
             "{head} in {texts:?}"
         );
     }
-}
-
-/// A ship at 5 m/s coming up behind one at 3 m/s in the starboard lane of a 120 m wide reach
-/// that opens into a 400 m one 3 km on.
-fn overtaking(helms: &[RouteHelmSpec]) -> World {
-    let ships = [
-        ([400.0, 30.0], [8_800.0, 30.0]),
-        ([1_200.0, 30.0], [8_800.0, 30.0]),
-    ];
-    let fairway = bench::narrows_then_wide(3_000.0, 120.0, 6_000.0).unwrap();
-    let mut w = bench::sailing_on(fairway, 2, ships.into_iter(), helms).unwrap();
-    if let Helm::Route(r) = &mut w.helms[1] {
-        r.service_speed_m_s = 3.0;
-    }
-    w
-}
-
-#[test]
-fn the_overtaker_holds_back_in_the_narrow_reach_and_passes_by_agreement_in_the_wide_one() {
-    let helm = RouteHelmSpec::default();
-    let mut w = overtaking(std::slice::from_ref(&helm));
-    let mut least_alongside = f64::INFINITY;
-    let mut north_at_agreement = None;
-    for _ in 0..15_000 {
-        w.step().unwrap();
-        let (a, b) = (&w.vessels[0].state, &w.vessels[1].state);
-        // Abreast (within a ship length along): the passing distance counts.
-        if (a[0] - b[0]).abs() < 120.0 {
-            least_alongside = least_alongside.min((a[0] - b[0]).hypot(a[1] - b[1]));
-        }
-        if north_at_agreement.is_none()
-            && decisions(&w, 0).iter().any(|d| d.1 == "rule 13, 34(c)(i)")
-        {
-            north_at_agreement = Some(a[0]);
-        }
-    }
-    no_contact(&w);
-    let d = decisions(&w, 0);
-    assert_eq!(d[0], (Role::Overtaking, "rule 9(e)", 1), "{d:?}");
-    let at = north_at_agreement.expect("the overtaker passed by agreement");
-    // Not in the narrow reach: at the mouth of the wide one, whose water (the half-disc of its
-    // half-width about the junction) begins 200 m before the junction at 3 km.
-    assert!(
-        at > 2_800.0,
-        "it agreed to pass at north {at:.0} m, in the narrow reach"
-    );
-    let passing = helm.avoidance.passing_distance_b * BEAM_M;
-    assert!(
-        least_alongside >= passing,
-        "passed {least_alongside:.0} m abeam, {passing:.0} m aimed for"
-    );
-    // It is ahead at the end.
-    assert!(w.vessels[0].state[0] > w.vessels[1].state[0] + 240.0);
 }
 
 #[test]

@@ -77,7 +77,8 @@ pub fn fairway_cmd(a: FairwayArgs) -> Result<()> {
                 json!({"id": l.id, "from": f.nodes[l.from].id, "to": f.nodes[l.to].id,
                        "length_m": l.length_m(), "bottom_width_m": l.bottom_width_m,
                        "depth_m": l.depth_m, "bank_left": l.left, "bank_right": l.right,
-                       "speed_limit_kn": l.speed_limit_kn, "traffic": l.traffic})
+                       "speed_limit_kn": l.speed_limit_kn, "traffic": l.traffic,
+                       "max_beam_sum_m": l.max_beam_sum_m, "lane_offset_m": l.lane_offset_m})
             })
             .collect();
         let r = route.as_ref().map(|r| {

@@ -6,7 +6,8 @@
 //!   to the `to` node (a line drawn the other way is turned round), with properties
 //!   `id`, `from`, `to`, `bottom_width_m`, `depth_m` and optionally `bank_left`, `bank_right`
 //!   (objects as in the TOML format: `{"kind": "sloped", "slope": 3}`, `{"kind": "quay"}`,
-//!   `{"kind": "open"}`), `speed_limit_kn` and `traffic`.
+//!   `{"kind": "open"}`), `speed_limit_kn`, `traffic`,
+//!   `max_beam_sum_m` and `lane_offset_m`.
 //! - The collection's foreign members: `name`, `description`, `origin`
 //!   (`{"lat_deg": .., "lon_deg": ..}`) and `coordinates`: `"lonlat"` (the default, RFC 7946:
 //!   [longitude, latitude], projected to the tangent plane at the origin; the origin is then
@@ -49,6 +50,10 @@ struct LegProps {
     speed_limit_kn: Option<f64>,
     #[serde(default)]
     traffic: Traffic,
+    #[serde(default)]
+    max_beam_sum_m: Option<f64>,
+    #[serde(default)]
+    lane_offset_m: Option<f64>,
     #[serde(default)]
     fid: Option<Value>,
     #[serde(default)]
@@ -220,6 +225,8 @@ pub fn parse(text: &str, source: &str) -> Result<Fairway, InputError> {
                     right: p.bank_right,
                     speed_limit_kn: p.speed_limit_kn,
                     traffic: p.traffic,
+                    max_beam_sum_m: p.max_beam_sum_m,
+                    lane_offset_m: p.lane_offset_m,
                 });
                 leg_feature.push(i);
             }

@@ -66,6 +66,17 @@ pub enum Traffic {
     /// Only from `from` to `to`.
     OneWay,
     NoOvertaking,
+    /// Either way, but one way at a time: ships never meet in it. A ship that finds it taken
+    /// by a ship coming the other way waits before it (at the passing place or junction it
+    /// comes from) until it is clear ([`crate::world::reaches`]).
+    Alternating,
+}
+
+impl Traffic {
+    /// Whether two ships may meet in a leg with this rule.
+    pub fn meeting_allowed(self) -> bool {
+        self != Traffic::Alternating
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -91,9 +102,26 @@ pub struct Leg {
     pub right: Bank,
     pub speed_limit_kn: Option<f64>,
     pub traffic: Traffic,
+    /// The reach's sum-of-beams limit, m: two ships whose beams add up to more may not meet
+    /// in it (the one that finds it taken waits, as in an alternating leg).
+    pub max_beam_sum_m: Option<f64>,
+    /// The lane's offset to starboard of the centreline, m, in place of the default
+    /// ([`route::lane_offset_m`]); 0 for a river or canal whose ships keep the middle and
+    /// move to starboard only to meet.
+    pub lane_offset_m: Option<f64>,
 }
 
 impl Leg {
+    /// Whether ships of beams `a` and `b` (m) may meet in this leg.
+    pub fn may_meet(&self, a: f64, b: f64) -> bool {
+        self.traffic.meeting_allowed() && self.max_beam_sum_m.is_none_or(|m| a + b <= m)
+    }
+
+    /// Whether the leg has a meeting rule that can make a ship wait.
+    pub fn controlled(&self) -> bool {
+        !self.traffic.meeting_allowed() || self.max_beam_sum_m.is_some()
+    }
+
     /// Length of the centreline, m.
     pub fn length_m(&self) -> f64 {
         self.centreline.windows(2).map(|w| dist(w[0], w[1])).sum()
@@ -138,6 +166,8 @@ pub struct RawLeg {
     pub right: Bank,
     pub speed_limit_kn: Option<f64>,
     pub traffic: Traffic,
+    pub max_beam_sum_m: Option<f64>,
+    pub lane_offset_m: Option<f64>,
 }
 
 impl Fairway {
@@ -274,6 +304,26 @@ impl Fairway {
                     "give the limit in knots, or leave it out",
                 )?;
             }
+            if let Some(v) = r.max_beam_sum_m {
+                check(
+                    "max_beam_sum_m",
+                    v,
+                    "give the largest sum of two meeting ships' beams in metres, or leave it out",
+                )?;
+            }
+            if let Some(v) = r.lane_offset_m
+                && !(v.is_finite() && (0.0..0.5 * r.bottom_width_m).contains(&v))
+            {
+                return Err(err(
+                    format!("{at}.lane_offset_m"),
+                    format!(
+                        "leg '{}': lane_offset_m = {v} is not within 0 and half the bottom width ({} m)",
+                        r.id,
+                        0.5 * r.bottom_width_m
+                    ),
+                    "give the lane's offset to starboard of the centreline in metres, or leave it out",
+                ));
+            }
             // The centreline: the from node, the points (ends snapped to the nodes), the to node.
             // A line drawn from `to` to `from` is turned round.
             let (a, b) = (nodes[from].position, nodes[to].position);
@@ -336,6 +386,8 @@ impl Fairway {
                 right: r.right,
                 speed_limit_kn: r.speed_limit_kn,
                 traffic: r.traffic,
+                max_beam_sum_m: r.max_beam_sum_m,
+                lane_offset_m: r.lane_offset_m,
             };
             if let Some(problem) = geometry::self_intersection(&leg) {
                 return Err(err(

@@ -4,7 +4,8 @@
 //! to starboard of the centreline.
 //!
 //! Choice: the lane offset on a two-way leg is a quarter of its bottom width to starboard (the
-//! middle of the starboard half); on a one-way leg it is 0 (the centreline).
+//! middle of the starboard half); on a one-way or alternating leg it is 0 (the centreline).
+//! A leg's own `lane_offset_m` replaces either.
 
 use petgraph::algo::dijkstra;
 use petgraph::graph::{DiGraph, NodeIndex};
@@ -52,10 +53,10 @@ fn leg_cost(f: &Fairway, i: usize, cost: Cost) -> f64 {
 /// The lane offset of a leg (see the module's choice).
 pub fn lane_offset_m(f: &Fairway, leg: usize) -> f64 {
     let l = &f.legs[leg];
-    match l.traffic {
-        Traffic::OneWay => 0.0,
+    l.lane_offset_m.unwrap_or(match l.traffic {
+        Traffic::OneWay | Traffic::Alternating => 0.0,
         _ => 0.25 * l.bottom_width_m,
-    }
+    })
 }
 
 /// The shortest route from node `from` to node `to`; an error names both when there is none.

@@ -22,7 +22,10 @@
 //! bank_left = { kind = "sloped", slope = 3.0 }   # sloped | quay | open; port of from -> to
 //! bank_right = { kind = "quay" }                 # default for both: sloped 1:3
 //! speed_limit_kn = 10.0    # optional
-//! traffic = "two_way"      # two_way (default) | one_way | no_overtaking
+//! traffic = "two_way"      # two_way (default) | one_way | no_overtaking | alternating
+//! max_beam_sum_m = 50.0    # optional: ships whose beams sum to more do not meet here
+//! lane_offset_m = 0.0      # optional: the lane to starboard of the centreline (default:
+//!                          # a quarter of the bottom width; 0 on one-way and alternating legs)
 //! ```
 
 use serde::Deserialize;
@@ -83,6 +86,10 @@ struct LegSpec {
     speed_limit_kn: Option<f64>,
     #[serde(default)]
     traffic: Traffic,
+    #[serde(default)]
+    max_beam_sum_m: Option<f64>,
+    #[serde(default)]
+    lane_offset_m: Option<f64>,
 }
 
 pub fn parse(text: &str, source: &str) -> Result<Fairway, InputError> {
@@ -130,6 +137,8 @@ pub fn parse(text: &str, source: &str) -> Result<Fairway, InputError> {
             right: l.bank_right,
             speed_limit_kn: l.speed_limit_kn,
             traffic: l.traffic,
+            max_beam_sum_m: l.max_beam_sum_m,
+            lane_offset_m: l.lane_offset_m,
         })
         .collect();
     let what = |node: bool, i: usize| {

@@ -15,7 +15,10 @@
 //!   ship, not ahead), and its speed held to [`AvoidanceSpec::give_way_speed`] of its service
 //!   speed until then;
 //! - overtaking (rule 13, and rule 9(e): only by agreement in a narrow channel): where the
-//!   room to port of its lane holds the passing distance (plus a beam), it passes on the other
+//!   room to port of its lane holds the passing distance (plus a beam) and the passing
+//!   distance again, for a ship that may come the other way while it is out of its lane
+//!   (a choice: the helmsman does not see far enough ahead to know the reach is clear of
+//!   oncoming ships for the whole pass), it passes on the other
 //!   ship's port side, the agreement of rule 34(c) taken as given (the decision is logged as
 //!   the signal), and holds that move until it is well past (three times the time it took to
 //!   come up to the CPA). Where the reach is too narrow it does not pass: the keeping of
@@ -25,10 +28,11 @@
 //! - stand on (rule 17) and being overtaken: course and speed held.
 //!
 //! Every decision, a new part against a new counterpart, is kept with its rule and reason
-//! ([`Decision`]) and is the helmsman's behaviour until it is over.
+//! ([`super::decision::Decision`]) and is the helmsman's behaviour until it is over.
 
 use serde::{Deserialize, Serialize};
 
+use super::decision::{Decision, Part};
 use super::threat::{Role, Seen, ThreatParams};
 use crate::interaction::bank::Side;
 use crate::interaction::squat::barrass;
@@ -150,17 +154,6 @@ impl Avoidance {
     }
 }
 
-/// A decision of the helmsman: the part it took, under which rule, why, and against whom.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Decision {
-    pub time_s: f64,
-    pub role: Role,
-    pub rule: &'static str,
-    /// The world id of the other ship.
-    pub counterpart: usize,
-    pub reason: String,
-}
-
 /// What the avoidance asks of the route helmsman this step.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Orders {
@@ -181,9 +174,8 @@ pub struct Avoider {
     hold_until_s: f64,
     /// The speed is held down until this time, s.
     slow_until_s: f64,
-    /// The decision in force, if any, and the ones before it.
-    pub decisions: Vec<Decision>,
-    active: bool,
+    /// The part in force: its role, rule and counterpart (world id), if any.
+    current: Option<(Role, &'static str, usize)>,
 }
 
 impl Avoider {
@@ -203,13 +195,11 @@ impl Avoider {
 
     /// The part in force, if any.
     pub fn role(&self) -> Option<Role> {
-        self.active
-            .then(|| self.decisions.last().map(|d| d.role))
-            .flatten()
+        self.current.map(|c| c.0)
     }
 
     /// This step's orders, at time `now_s`, for a vessel of `beam` m in `local` water seeing
-    /// `seen`, with service speed `service_m_s`.
+    /// `seen`, with service speed `service_m_s`; a new decision goes to `decisions`.
     #[allow(clippy::too_many_arguments)]
     pub fn orders(
         &mut self,
@@ -220,6 +210,7 @@ impl Avoider {
         service_m_s: f64,
         now_s: f64,
         dt: f64,
+        decisions: &mut Vec<Decision>,
     ) -> Orders {
         // The room on each side: the toe less half the beam and the clearance.
         let room = |side: Side| {
@@ -258,10 +249,14 @@ impl Avoider {
                     self.move_by(away * lacking, a);
                     self.hold_until_s = self.hold_until_s.max(until);
                 }
-                // Overtaking where the reach has room to port for the passing distance: by
+                // Overtaking where the reach has room to port for the passing distance and an
+                // oncoming ship: by
                 // agreement (rule 9(e), the signals of rule 34(c)), on the other's port side,
                 // held until it is passed (about as long again as it takes to come up).
-                Role::Overtaking if room(Side::Port) >= abreast + self.offset_m => {
+                Role::Overtaking
+                    if room(Side::Port)
+                        >= abreast + a.threat.passing_distance_m + self.offset_m =>
+                {
                     self.target_m = -abreast;
                     let passed = now_s + 3.0 * t.cpa.tcpa_s.max(0.0) + a.clear_s;
                     self.hold_until_s = self.hold_until_s.max(passed);
@@ -270,15 +265,13 @@ impl Avoider {
                 Role::Overtaking if !self.overtaking() => rule = "rule 9(e)",
                 _ => {}
             }
-            let new = self.decisions.last().is_none_or(|d| {
-                !self.active || d.counterpart != s.other_id || d.role != t.role || d.rule != rule
-            });
-            if new {
-                self.decisions.push(Decision {
+            if self.current != Some((t.role, rule, s.other_id)) {
+                self.current = Some((t.role, rule, s.other_id));
+                decisions.push(Decision {
                     time_s: now_s,
-                    role: t.role,
+                    part: Part::Colreg(t.role),
                     rule,
-                    counterpart: s.other_id,
+                    counterpart: Some(s.other_id),
                     reason: format!(
                         "{}: CPA {:.0} m in {:.0} s (range {:.0} m){}",
                         t.role.name(),
@@ -292,10 +285,9 @@ impl Avoider {
                         }
                     ),
                 });
-                self.active = true;
             }
         } else if now_s >= self.hold_until_s && now_s >= self.slow_until_s {
-            self.active = false;
+            self.current = None;
         }
         if now_s >= self.hold_until_s {
             self.target_m = 0.0;

@@ -33,6 +33,11 @@ pub struct Track {
     /// tan(|turn| / 2) of the turn at the end of segment k (to the first point at least
     /// `turn_probe_m` beyond it), capped at 2; 0 after the last segment.
     half_turn_tan: Vec<f64>,
+    /// Where segment k starts along the track, m.
+    start_m: Vec<f64>,
+    /// The reaches with a meeting rule, in order along the track (none unless the track is
+    /// a route's: [`Track::with_spans`]).
+    pub spans: Vec<super::reach::Span>,
 }
 
 impl Track {
@@ -61,12 +66,38 @@ impl Track {
                 (0.5 * wrap_pi(next - direction[k].0).abs()).tan().min(2.0)
             })
             .collect();
+        let start_m = direction
+            .iter()
+            .scan(0.0, |at, d| {
+                let s = *at;
+                *at += d.1;
+                Some(s)
+            })
+            .collect();
         Track {
             points,
             speed_limit_m_s,
             direction,
             half_turn_tan,
+            start_m,
+            spans: Vec::new(),
         }
+    }
+
+    /// The track with its reaches that have a meeting rule.
+    pub fn with_spans(mut self, spans: Vec<super::reach::Span>) -> Track {
+        self.spans = spans;
+        self
+    }
+
+    /// How far along the track a point `to_go_m` before the end of segment `k` is, m.
+    pub fn along_m(&self, k: usize, to_go_m: f64) -> f64 {
+        self.start_m[k] + self.direction[k].1 - to_go_m
+    }
+
+    /// Where segment k starts along the track, m.
+    pub fn segment_start_m(&self, k: usize) -> f64 {
+        self.start_m[k]
     }
 
     pub fn segments(&self) -> usize {

@@ -8,8 +8,10 @@
 //! part under COLREG rules 13 to 17, domain violation), not yet acted on.
 
 pub mod colreg;
+pub mod decision;
 pub mod los;
 pub mod pd;
+pub mod reach;
 pub mod route;
 pub mod speed;
 pub mod threat;
@@ -105,10 +107,17 @@ pub enum Behaviour {
     /// Slowed for the depth: the speed whose squat leaves the net under-keel clearance
     /// (rule 6(b)(vi), [`colreg::safe_speed_m_s`]).
     SafeSpeed,
+    /// Stopped, or stopping, before a reach that the ship in it may not be met in
+    /// ([`reach`]).
+    Waiting,
+    /// Keeping a course over ground (a scripted order, [`script`]).
+    CourseKeeping,
+    /// A zigzag (a scripted order, [`script`]).
+    Zigzag,
 }
 
 impl Behaviour {
-    pub const ALL: [Behaviour; 13] = [
+    pub const ALL: [Behaviour; 16] = [
         Behaviour::None,
         Behaviour::ConstantOrders,
         Behaviour::HeadingKeeping,
@@ -122,6 +131,9 @@ impl Behaviour {
         Behaviour::HoldingBack,
         Behaviour::Overtaking,
         Behaviour::SafeSpeed,
+        Behaviour::Waiting,
+        Behaviour::CourseKeeping,
+        Behaviour::Zigzag,
     ];
 
     pub fn name(self) -> &'static str {
@@ -139,6 +151,9 @@ impl Behaviour {
             Behaviour::HoldingBack => "holding back",
             Behaviour::Overtaking => "overtaking",
             Behaviour::SafeSpeed => "safe speed",
+            Behaviour::Waiting => "waiting",
+            Behaviour::CourseKeeping => "course keeping",
+            Behaviour::Zigzag => "zigzag",
         }
     }
 }
@@ -197,10 +212,26 @@ impl Helm {
     }
 
     /// The collision-avoidance decisions made so far, in order.
-    pub fn decisions(&self) -> &[colreg::Decision] {
+    pub fn decisions(&self) -> &[decision::Decision] {
         match self {
-            Helm::Route(r) => &r.avoider.decisions,
+            Helm::Route(r) => &r.decisions,
             _ => &[],
+        }
+    }
+
+    /// The route helmsman, if this is one.
+    pub fn route(&self) -> Option<&route::RouteFollower> {
+        match self {
+            Helm::Route(r) => Some(r),
+            _ => None,
+        }
+    }
+
+    /// The route helmsman, if this is one, to change.
+    pub fn route_mut(&mut self) -> Option<&mut route::RouteFollower> {
+        match self {
+            Helm::Route(r) => Some(r),
+            _ => None,
         }
     }
 

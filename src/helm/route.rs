@@ -20,8 +20,10 @@ use serde::{Deserialize, Serialize};
 
 use super::Behaviour;
 use super::colreg::{Avoidance, AvoidanceSpec, Avoider, safe_speed_cap};
+use super::decision::Decision;
 use super::los::{Los, Track};
 use super::pd::HeadingKeeper;
+use super::reach::{self, ReachKeeper};
 use super::speed::{self, SpeedPi};
 use super::threat::Role;
 use crate::ship::Vessel;
@@ -169,8 +171,14 @@ pub struct RouteFollower {
     pub arrived: bool,
     /// What the last orders did.
     pub behaviour: Behaviour,
-    /// Collision avoidance's state, and its decisions.
+    /// Collision avoidance's state.
     pub avoider: Avoider,
+    /// Every decision so far, in order.
+    pub decisions: Vec<Decision>,
+    /// The reaches' meeting rules: the claim on the next one.
+    pub reach: ReachKeeper,
+    /// The midship's distance along the track, m.
+    pub along_m: f64,
 }
 
 impl RouteFollower {
@@ -196,6 +204,9 @@ impl RouteFollower {
             arrived: false,
             behaviour: Behaviour::FollowingRoute,
             avoider: Avoider::default(),
+            decisions: Vec::new(),
+            reach: ReachKeeper::default(),
+            along_m: 0.0,
         }
     }
 
@@ -227,6 +238,7 @@ impl RouteFollower {
                 self.service_speed_m_s,
                 v.time,
                 dt,
+                &mut self.decisions,
             )
         });
         let offset_m = avoid.map_or(0.0, |o| o.offset_m);
@@ -237,6 +249,7 @@ impl RouteFollower {
             offset_m,
         );
         self.segment = g.segment;
+        self.along_m = self.track.along_m(g.segment, g.to_go_m);
         self.cross_track_m = g.cross_track_m;
         self.arrived |= g.arrived;
         let keeper = HeadingKeeper {
@@ -262,6 +275,29 @@ impl RouteFollower {
         if let Some(cap) = avoid.and_then(|o| o.speed_cap_m_s) {
             u_d = u_d.min(cap);
         }
+        // The reach's meeting rule: stop short of a reach the world has not granted.
+        let wait = if self.track.spans.is_empty() {
+            None
+        } else {
+            let request_m = reach::request_distance_m(
+                v.ship.lpp,
+                self.service_speed_m_s,
+                p.follow_time_s,
+                p.slow_down_m,
+            );
+            self.reach.update(
+                &self.track.spans,
+                self.along_m,
+                v.ship.lpp,
+                request_m,
+                p.follow_time_s,
+                v.time,
+                &mut self.decisions,
+            )
+        };
+        if let Some(cap) = wait {
+            u_d = u_d.min(cap);
+        }
         // Safe speed for the depth (rule 6): what leaves the net UKC below Barrass's squat.
         if let Some(safe) = p
             .avoidance
@@ -278,6 +314,9 @@ impl RouteFollower {
                 Role::Overtaking => Behaviour::HoldingBack,
                 Role::StandOn | Role::Overtaken => Behaviour::StandingOn,
             };
+        }
+        if wait.is_some() {
+            self.behaviour = Behaviour::Waiting;
         }
         if self.arrived {
             self.behaviour = Behaviour::Arrived;

@@ -8,9 +8,14 @@
 //! integral takes up what the proportion misses (shallower water, a squatting hull).
 //!
 //! Choices: Kp = n0 / U0 (the feedforward's own slope: 1 m/s of error adds the revolutions of
-//! 1 m/s) and Ti = 60 s, slower than the ship's surge response so the loop does not overshoot;
-//! the integral is frozen while the order is at a limit (conditional-integration
-//! anti-windup). The order may go astern (down to -n_max) when the vessel is much faster than
+//! 1 m/s; [`BRAKING_GAIN`] times that for an excess of speed) and
+//! Ti = 60 s, slower than the ship's surge response so the loop does not overshoot;
+//! the integral is frozen while the order is at a limit, and while the speed is more than
+//! [`INTEGRATE_WITHIN_M_S`] off the desired speed, its term is bounded by that speed, and it
+//! is let go when the desired speed is zero (conditional integration, integrator separation
+//! and a bound, anti-windup measures: a ship that stops for another and then gathers way
+//! again spends minutes metres per second short of its speed, and an integral of all of it
+//! would carry it knots past its desired speed, into the ship it stopped for). The order may go astern (down to -n_max) when the vessel is much faster than
 //! desired, as a helmsman stopping behind a stopped ship would.
 
 /// A PI speed controller, in revolutions per second and m/s.
@@ -25,6 +30,15 @@ pub struct SpeedPi {
     /// The integral of the speed error, m.
     pub integral_m: f64,
 }
+
+/// The integral takes up only speed errors within this, m/s (2 kn): the proportional and
+/// feedforward terms bring the speed this close.
+pub const INTEGRATE_WITHIN_M_S: f64 = 1.0;
+
+/// How much harder the proportional term orders astern for an excess of speed (a choice: a ship running up on a slower one, or on a
+/// stop, needs astern power; resistance alone takes minutes to shed a knot, and the
+/// feedforward's own slope orders little astern).
+pub const BRAKING_GAIN: f64 = 1.0;
 
 /// Default integral time of [`SpeedPi`], s.
 pub const DEFAULT_TI_S: f64 = 60.0;
@@ -45,10 +59,19 @@ impl SpeedPi {
     /// `dt` s, within [-`max_rps`, `max_rps`].
     pub fn order(&mut self, u_d: f64, u: f64, dt: f64, max_rps: f64) -> f64 {
         let e = u_d - u;
-        let raw = |i: f64| self.ff_rps_per_m_s * u_d + self.kp_rps_per_m_s * (e + i / self.ti_s);
-        let next = self.integral_m + e * dt;
+        // Braking: the proportional gain times BRAKING_GAIN on an excess of speed.
+        let brake = (BRAKING_GAIN - 1.0) * e.min(0.0);
+        let raw =
+            |i: f64| self.ff_rps_per_m_s * u_d + self.kp_rps_per_m_s * (e + brake + i / self.ti_s);
+        // The integral makes up at most INTEGRATE_WITHIN_M_S of speed, and is let go when
+        // the order is to stop (it would otherwise hold what a long slowing-down wound up).
+        if u_d <= 0.0 {
+            self.integral_m = 0.0;
+        }
+        let bound = INTEGRATE_WITHIN_M_S * self.ti_s;
+        let next = (self.integral_m + e * dt).clamp(-bound, bound);
         let n = raw(next);
-        if (-max_rps..=max_rps).contains(&n) {
+        if e.abs() <= INTEGRATE_WITHIN_M_S && (-max_rps..=max_rps).contains(&n) {
             self.integral_m = next;
             n
         } else {
@@ -84,6 +107,27 @@ mod tests {
         // Far too fast: full astern, and the integral holds.
         assert_eq!(c.order(1.0, 30.0, 1.0, 2.0), -2.0);
         assert_eq!(c.integral_m, 1.0);
+        // More than 2 kn short, within the limits: proportional only, the integral holds.
+        let n = c.order(5.0, 3.5, 1.0, 10.0);
+        assert!((n - (1.0 + 0.2 * (1.5 + 1.0 / 60.0))).abs() < 1e-12);
+        assert_eq!(c.integral_m, 1.0);
+    }
+
+    #[test]
+    fn gathering_way_from_rest_does_not_overshoot_by_the_integral() {
+        // A first-order surge (tau 100 s, feedforward right) from rest to 5 m/s: the speed
+        // stays within 5 % of the set speed past it, where integrating the whole of the start's
+        // error would carry it far beyond.
+        let mut c = SpeedPi::new(5.0, 1.0);
+        let (mut u, tau, k, dt) = (0.0, 100.0, 5.0, 0.1);
+        let mut peak: f64 = 0.0;
+        for _ in 0..20_000 {
+            let n = c.order(5.0, u, dt, 3.0);
+            u += dt * (k * n - u) / tau;
+            peak = peak.max(u);
+        }
+        assert!(peak < 5.25, "{peak}");
+        assert!((u - 5.0).abs() < 1e-2, "{u}");
     }
 
     #[test]

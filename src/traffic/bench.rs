@@ -75,6 +75,8 @@ fn two_way_leg_deep(
         right: Bank::Sloped { slope: 3.0 },
         speed_limit_kn: None,
         traffic: LegTraffic::TwoWay,
+        max_beam_sum_m: None,
+        lane_offset_m: None,
     }
 }
 

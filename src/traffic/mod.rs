@@ -27,6 +27,7 @@ use serde::Serialize;
 use crate::error::{Error, InputError};
 use crate::fairway::route::{self, Cost};
 use crate::helm::los::Track;
+use crate::helm::reach::Span;
 use crate::helm::route::{RouteFollower, RouteHelmSpec, RouteParams};
 use crate::helm::{Helm, neutral_rudder};
 use crate::ship::{ModelOptions, Ship, Vessel, Water};
@@ -137,7 +138,40 @@ pub fn route_track(f: &crate::fairway::Fairway, r: &route::Route) -> Track {
         .iter()
         .map(|&l| f.legs[l].speed_limit_kn.map_or(f64::INFINITY, kn_to_ms))
         .collect();
-    Track::new(points, speed_limit_m_s, 0.0)
+    let track = Track::new(points, speed_limit_m_s, 0.0);
+    // The legs with a meeting rule, each from its first segment's start to its last's end.
+    let mut spans: Vec<Span> = Vec::new();
+    for (k, &l) in legs.iter().enumerate() {
+        let leg = &f.legs[l];
+        if !leg.controlled() {
+            continue;
+        }
+        let (start, end) = (
+            track.segment_start_m(k),
+            track.segment_start_m(k) + track.segment_length_m(k),
+        );
+        match spans.last_mut() {
+            Some(s) if s.leg == l && (s.end_m - start).abs() < 1e-6 => s.end_m = end,
+            _ => spans.push(Span {
+                leg: l,
+                leg_id: leg.id.clone(),
+                forward: r.legs.iter().find(|x| x.leg == l).is_none_or(|x| x.forward),
+                start_m: start,
+                end_m: end,
+                meet_beam_sum_m: if leg.traffic.meeting_allowed() {
+                    leg.max_beam_sum_m.unwrap_or(f64::INFINITY)
+                } else {
+                    0.0
+                },
+                rule: if leg.traffic.meeting_allowed() {
+                    "meeting rule: sum of beams"
+                } else {
+                    "meeting rule: alternating reach"
+                },
+            }),
+        }
+    }
+    track.with_spans(spans)
 }
 
 /// The time to sail a track at `speed` held to each segment's limit, s.
@@ -158,11 +192,24 @@ fn track_from(t: &Track, along_m: f64, turn_probe_m: f64) -> Track {
             let (a, b) = (t.points[k], t.points[k + 1]);
             let mut points = vec![[a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])]];
             points.extend_from_slice(&t.points[k + 1..]);
-            return Track::new(points, t.speed_limit_m_s[k..].to_vec(), turn_probe_m);
+            // The reaches move back by what is cut off.
+            let cut = t.segment_start_m(k) + f * len;
+            let spans = t
+                .spans
+                .iter()
+                .map(|s| Span {
+                    start_m: s.start_m - cut,
+                    end_m: s.end_m - cut,
+                    ..s.clone()
+                })
+                .collect();
+            return Track::new(points, t.speed_limit_m_s[k..].to_vec(), turn_probe_m)
+                .with_spans(spans);
         }
         left -= len;
     }
     Track::new(t.points.clone(), t.speed_limit_m_s.clone(), turn_probe_m)
+        .with_spans(t.spans.clone())
 }
 
 impl Traffic {

@@ -5,17 +5,20 @@
 //! 2. [`World::broad_phase`]: the candidate pairs ([`broad_phase`]: hull boxes inflated by the
 //!    interaction range in a parry2d bounding-volume hierarchy);
 //! 3. [`World::pairs`]: every candidate pair once for both ships: the ship-to-ship model and
-//!    the blockage each adds to the other's cross-section (thesis section 3) ([`pairs`]);
-//! 4. [`World::per_vessel`]: squat, Teff and the shallow-water factors (the vessel's own
+//!    the blockage each adds to the other's cross-section (thesis section 3) ([`pairs`]),
+//!    and each helmsman's vessel ahead and most pressing threat;
+//! 4. [`World::reaches`]: the reaches' meeting rules: who may enter a reach that ships may
+//!    not meet in, and who waits ([`reaches`]);
+//! 5. [`World::per_vessel`]: squat, Teff and the shallow-water factors (the vessel's own
 //!    `sense`), and the bank force from each bank;
-//! 5. [`World::helm`]: each helmsman's orders;
-//! 6. [`World::integrate`]: hull, propeller, rudder and the interaction forces of this step
+//! 6. [`World::helm`]: each helmsman's orders;
+//! 7. [`World::integrate`]: hull, propeller, rudder and the interaction forces of this step
 //!    held constant through RK4;
-//! 7. [`World::events`]: grounding, bank contact, hull contact (hull outlines, [`contact`]) and
+//! 8. [`World::events`]: grounding, bank contact, hull contact (hull outlines, [`contact`]) and
 //!    near misses (the other ship's midship in a ship's domain), each noted once when it
 //!    starts, with the time spent in it.
 //!
-//! Stages 4 to 6 read and write only their own vessel, so outside profiling they run as one
+//! Stages 5 to 7 read and write only their own vessel, so outside profiling they run as one
 //! sweep over the vessels ([`World::vessel_stages`]: each vessel's data is visited once per
 //! step instead of three times); with `profile` set they run one after the other, so that
 //! [`StageTimes`] can time each. The results are the same either way, and profiling never
@@ -39,6 +42,7 @@ pub mod broad_phase;
 pub mod contact;
 pub mod events;
 pub mod pairs;
+pub mod reaches;
 mod vessel_stages;
 
 use std::time::{Duration, Instant};
@@ -99,10 +103,11 @@ impl Felt {
 }
 
 /// The stages of a step, in order (design.md, "One step of the world").
-pub const STAGES: [&str; 7] = [
+pub const STAGES: [&str; 8] = [
     "sense",
     "broad_phase",
     "pairs",
+    "reaches",
     "per_vessel",
     "helm",
     "integrate",
@@ -169,6 +174,8 @@ pub struct World {
     incidence: Vec<u32>,
     incidence_start: Vec<u32>,
     cursor: Vec<u32>,
+    /// The claims on reaches with a meeting rule (workspace of [`World::reaches`]).
+    reach_claims: Vec<reaches::Entry>,
     pub pair_counts: PairCounts,
     /// Time every stage into `stage_times` (off by default: reading the clock six times a step
     /// costs about as much as a small stage).
@@ -213,6 +220,7 @@ impl World {
             incidence: Vec::new(),
             incidence_start: Vec::new(),
             cursor: Vec::new(),
+            reach_claims: Vec::new(),
             pair_counts: PairCounts::default(),
             profile: false,
             stage_times: StageTimes::default(),
@@ -228,7 +236,9 @@ impl World {
 
     /// A vessel enters the world (at the end of its order) with its helmsman; its water and
     /// forces are sensed for its first record. Returns its id.
-    pub fn insert(&mut self, vessel: Vessel, helm: Helm) -> usize {
+    pub fn insert(&mut self, mut vessel: Vessel, helm: Helm) -> usize {
+        // Its clock is the world's: its helmsman's decisions are timed by it.
+        vessel.time = self.time;
         let id = self.next_id;
         self.next_id += 1;
         let local = self
@@ -301,6 +311,7 @@ impl World {
         if !self.profile {
             self.sense_and_broad_phase();
             self.pairs();
+            self.reaches();
             self.vessel_stages()?;
             self.events();
             self.stage_times.steps += 1;
@@ -310,6 +321,7 @@ impl World {
             |w| w.sense(),
             World::broad_phase,
             World::pairs,
+            World::reaches,
             |w| w.per_vessel(w.dt),
             World::helm,
             |w| {
@@ -398,7 +410,7 @@ impl World {
         self.hull_depths();
     }
 
-    /// Stage 7: grounding, bank contact, hull contact, near misses. What holds is found in
+    /// Stage 8: grounding, bank contact, hull contact, near misses. What holds is found in
     /// parallel (per vessel, then per pair); the log is then written in the world's order.
     pub fn events(&mut self) {
         let (t, dt, n) = (self.time, self.dt, self.vessels.len());

@@ -25,6 +25,8 @@ pub struct Ahead {
     pub gap_m: f64,
     /// Its speed along this vessel's heading, m/s.
     pub speed_m_s: f64,
+    /// Its world id (set by the pairs stage; 0 from [`ahead_of`]).
+    pub id: usize,
 }
 
 /// The vessel `other` as ahead of `own`: in front of its midship and in its lane (its
@@ -41,6 +43,7 @@ pub fn ahead_of(own: &ship_ship::Hull, other: &ship_ship::Hull) -> Option<Ahead>
     (along > 0.0 && lateral < lane).then_some(Ahead {
         gap_m: along - 0.5 * (own.lpp + other.lpp),
         speed_m_s: (other.speed * own.cos_between(other)).max(0.0),
+        id: 0,
     })
 }
 
@@ -130,7 +133,10 @@ impl World {
                 if let Some(a) = ahead_of(&hulls[k], &hulls[other])
                     && f.ahead.is_none_or(|b| a.gap_m < b.gap_m)
                 {
-                    f.ahead = Some(a);
+                    f.ahead = Some(Ahead {
+                        id: ids[other],
+                        ..a
+                    });
                 }
                 if let Some(p) = params
                     && let Some(t) = threat::assess(

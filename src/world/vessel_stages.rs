@@ -23,7 +23,7 @@ struct Setting {
     integrator: Integrator,
 }
 
-/// Stage 4 for one vessel: its squat and hull factors, then the bank force. `dt` is the time
+/// Stage 5 for one vessel: its squat and hull factors, then the bank force. `dt` is the time
 /// counted outside validity boxes (0 while setting up).
 fn forces(v: &mut Vessel, f: &mut Felt, stranded: bool, s: Setting, dt: f64) {
     v.set_water(Water {
@@ -61,7 +61,7 @@ fn forces(v: &mut Vessel, f: &mut Felt, stranded: bool, s: Setting, dt: f64) {
     v.external = [0.0, f.bank[0] + f.ships[0], f.bank[1] + f.ships[1]];
 }
 
-/// Stage 6 for one vessel: actuators and RK4, interaction forces held; a stranded vessel
+/// Stage 7 for one vessel: actuators and RK4, interaction forces held; a stranded vessel
 /// stays where it is.
 fn advance(v: &mut Vessel, stranded: bool, s: Setting, dt: f64) -> Result<(), Divergence> {
     if stranded {
@@ -113,7 +113,7 @@ impl World {
         }
     }
 
-    /// Stage 4: each vessel's squat and hull factors, then the bank force. `dt` is the time
+    /// Stage 5: each vessel's squat and hull factors, then the bank force. `dt` is the time
     /// counted outside validity boxes (0 while setting up).
     pub fn per_vessel(&mut self, dt: f64) {
         let s = self.setting();
@@ -125,7 +125,7 @@ impl World {
         );
     }
 
-    /// Stage 5: the helmsmen's orders.
+    /// Stage 6: the helmsmen's orders.
     pub fn helm(&mut self) {
         let dt = self.dt;
         sweep(&mut self.helms, &mut self.vessels, &self.felt, |h, v, f| {
@@ -133,7 +133,7 @@ impl World {
         });
     }
 
-    /// Stage 6: actuators and RK4 for every vessel, interaction forces held. Every vessel
+    /// Stage 7: actuators and RK4 for every vessel, interaction forces held. Every vessel
     /// steps; the first divergence by vessel order is reported.
     pub fn integrate(&mut self) -> Result<(), Divergence> {
         let (s, dt) = (self.setting(), self.dt);

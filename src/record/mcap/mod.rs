@@ -474,9 +474,9 @@ impl Recorder {
                 let text = format!(
                     "decision: {} {} ({}) with {}: {}",
                     v.name,
-                    d.role.name(),
+                    d.part.name(),
                     d.rule,
-                    self.name(d.counterpart),
+                    d.counterpart.map_or("none", |c| self.name(c)),
                     d.reason
                 );
                 self.log_event(d.time_s, log::Level::Info, "decision", text)?;

@@ -38,6 +38,9 @@ pub enum HelmBehaviour {
     HoldingBack,
     Overtaking,
     SafeSpeed,
+    Waiting,
+    CourseKeeping,
+    Zigzag,
 }
 
 impl From<Behaviour> for HelmBehaviour {
@@ -56,6 +59,9 @@ impl From<Behaviour> for HelmBehaviour {
             Behaviour::HoldingBack => HelmBehaviour::HoldingBack,
             Behaviour::Overtaking => HelmBehaviour::Overtaking,
             Behaviour::SafeSpeed => HelmBehaviour::SafeSpeed,
+            Behaviour::Waiting => HelmBehaviour::Waiting,
+            Behaviour::CourseKeeping => HelmBehaviour::CourseKeeping,
+            Behaviour::Zigzag => HelmBehaviour::Zigzag,
         }
     }
 }

@@ -1,0 +1,178 @@
+//! The bundled encounter scenarios (fairways/encounters/): in each, no contact and no
+//! grounding, the closest pass at least the passing distance the rules aim for (3 beams,
+//! centre to centre: [`narrows::helm::colreg::AvoidanceSpec::passing_distance_b`]), and the
+//! rule that should fire fired. The head-on meeting with avoidance off ends in contact.
+
+use std::collections::BTreeMap;
+use std::path::PathBuf;
+
+use narrows::fairway::dist;
+use narrows::helm::decision::Decision;
+use narrows::scenario::Scenario;
+use narrows::traffic::Traffic;
+use narrows::world::EventKind;
+
+/// The thesis ship's beam, m, and the passing distance the rules aim for (3 B).
+const BEAM_M: f64 = 26.0;
+const PASSING_M: f64 = 3.0 * BEAM_M;
+
+fn dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fairways/encounters")
+}
+
+/// What a run of a bundled encounter came to.
+struct Outcome {
+    traffic: Traffic,
+    /// The closest two ships came, centre to centre, m, and when, s.
+    min_separation_m: f64,
+    at_s: f64,
+    /// Each vessel's decisions, by name.
+    decisions: BTreeMap<String, Vec<Decision>>,
+    /// Each vessel's track, by name: (t, north, east, speed).
+    tracks: BTreeMap<String, Vec<[f64; 4]>>,
+}
+
+impl Outcome {
+    fn count(&self, kind: EventKind) -> usize {
+        let e = &self.traffic.world.events.events;
+        e.iter().filter(|e| e.kind == kind).count()
+    }
+
+    /// The rules `name` decided by, in order.
+    fn rules(&self, name: &str) -> Vec<&'static str> {
+        self.decisions
+            .get(name)
+            .map_or(Vec::new(), |d| d.iter().map(|d| d.rule).collect())
+    }
+
+    fn safe(&self) {
+        for k in [
+            EventKind::HullContact,
+            EventKind::Grounding,
+            EventKind::BankContact,
+        ] {
+            assert_eq!(
+                self.count(k),
+                0,
+                "{k:?}: {:?}",
+                self.traffic.world.events.events
+            );
+        }
+        assert!(
+            self.min_separation_m >= PASSING_M,
+            "closest pass {:.1} m at {:.0} s, under {PASSING_M} m",
+            self.min_separation_m,
+            self.at_s
+        );
+    }
+}
+
+/// Run bundled scenario `file`, its text changed by `edit`.
+fn run(file: &str, edit: impl Fn(String) -> String) -> Outcome {
+    let text = edit(std::fs::read_to_string(dir().join(file)).unwrap());
+    let s = Scenario::parse(&text, file, &dir()).unwrap();
+    let mut traffic = s.prepare_traffic().unwrap();
+    let mut o = Outcome {
+        traffic: traffic.clone(),
+        min_separation_m: f64::INFINITY,
+        at_s: 0.0,
+        decisions: BTreeMap::new(),
+        tracks: BTreeMap::new(),
+    };
+    while !traffic.done() {
+        traffic.step().unwrap();
+        let w = &traffic.world;
+        for (i, v) in w.vessels.iter().enumerate() {
+            let p = [v.state[0], v.state[1]];
+            for u in &w.vessels[i + 1..] {
+                let d = dist(p, [u.state[0], u.state[1]]);
+                if d < o.min_separation_m {
+                    o.min_separation_m = d;
+                    o.at_s = w.time;
+                }
+            }
+            let seen = o.decisions.entry(v.name.clone()).or_default();
+            seen.extend_from_slice(&w.helms[i].decisions()[seen.len()..]);
+            o.tracks
+                .entry(v.name.clone())
+                .or_default()
+                .push([w.time, p[0], p[1], v.state[3]]);
+        }
+    }
+    o.traffic = traffic;
+    o
+}
+
+fn no_avoidance(text: String) -> String {
+    text + "\n[traffic.helm.avoidance]\nenabled = false\n"
+}
+
+#[test]
+fn head_on_both_alter_to_starboard_and_pass_clear() {
+    let o = run("head-on.toml", |t| t);
+    o.safe();
+    for name in ["thesis-0", "thesis-1"] {
+        assert_eq!(o.rules(name).first(), Some(&"rule 14"), "{name}");
+    }
+    // Both to starboard: the northbound ship east of the centreline, the southbound west,
+    // at the closest pass.
+    let at = |name: &str| {
+        let t = &o.tracks[name];
+        *t.iter().find(|r| r[0] >= o.at_s - 1e-9).unwrap()
+    };
+    assert!(at("thesis-0")[2] > 0.5 * BEAM_M, "{:?}", at("thesis-0"));
+    assert!(at("thesis-1")[2] < -0.5 * BEAM_M, "{:?}", at("thesis-1"));
+    assert_eq!(
+        o.traffic
+            .transits
+            .iter()
+            .filter(|t| t.arrived_s.is_some())
+            .count(),
+        2
+    );
+}
+
+#[test]
+fn head_on_with_avoidance_off_ends_in_contact() {
+    let o = run("head-on.toml", no_avoidance);
+    assert!(o.count(EventKind::HullContact) >= 1);
+    assert!(o.decisions.values().all(Vec::is_empty));
+}
+
+#[test]
+fn the_rule_breaker_holds_on_and_the_other_makes_up_for_it() {
+    let o = run("rule-breaker.toml", |t| t);
+    o.safe();
+    assert_eq!(o.rules("keeps-the-rules-0").first(), Some(&"rule 14"));
+    assert!(o.rules("rule-breaker-1").is_empty());
+    // The rule-breaker keeps the centreline (its lane) within a few metres throughout.
+    let off = o.tracks["rule-breaker-1"]
+        .iter()
+        .map(|r| r[2].abs())
+        .fold(0.0, f64::max);
+    assert!(off < 0.25 * BEAM_M, "{off}");
+}
+
+#[test]
+fn crossing_at_the_junction_the_give_way_ship_gives_way_and_the_other_stands_on() {
+    let o = run("crossing.toml", |t| t);
+    o.safe();
+    // thesis-0 is eastbound (from the west), thesis-1 northbound, on its starboard side.
+    assert_eq!(o.rules("thesis-0").first(), Some(&"rule 15"));
+    assert_eq!(o.rules("thesis-1").first(), Some(&"rule 17"));
+    // The give-way ship slowed; the stand-on ship held its speed (8 kn = 4.12 m/s).
+    let slowest = |n: &str| {
+        o.tracks[n]
+            .iter()
+            .map(|r| r[3])
+            .fold(f64::INFINITY, f64::min)
+    };
+    assert!(slowest("thesis-0") < 0.8 * 4.12, "{}", slowest("thesis-0"));
+    assert!(slowest("thesis-1") > 0.95 * 4.12, "{}", slowest("thesis-1"));
+}
+
+#[test]
+fn crossing_with_avoidance_off_ends_in_contact() {
+    let o = run("crossing.toml", no_avoidance);
+    assert!(o.count(EventKind::HullContact) >= 1);
+}
