@@ -176,3 +176,85 @@ fn crossing_with_avoidance_off_ends_in_contact() {
     let o = run("crossing.toml", no_avoidance);
     assert!(o.count(EventKind::HullContact) >= 1);
 }
+#[test]
+fn the_overtaker_holds_back_in_the_narrow_reach_and_passes_where_it_widens() {
+    let o = run("overtaking.toml", |t| t);
+    o.safe();
+    let rules = o.rules("fast-1");
+    let hold = rules.iter().position(|r| *r == "rule 9(e)");
+    let pass = rules.iter().position(|r| *r == "rule 13, 34(c)(i)");
+    assert!(
+        matches!((hold, pass), (Some(h), Some(p)) if h < p),
+        "{rules:?}"
+    );
+    // It agrees only where the reach has room: the decision is taken with the fast ship north
+    // of the narrow reach's first 2.5 km (its bow reaching the widening at 3 km), and it ends
+    // ahead of the slow ship.
+    let agreed = o.decisions["fast-1"]
+        .iter()
+        .find(|d| d.rule == "rule 13, 34(c)(i)")
+        .unwrap()
+        .time_s;
+    let at = o.tracks["fast-1"]
+        .iter()
+        .find(|r| r[0] >= agreed - 1e-9)
+        .unwrap();
+    assert!(at[1] > 2820.0, "agreed at {at:?}");
+    let (fast, slow) = (
+        o.tracks["fast-1"].last().unwrap(),
+        o.tracks["slow-0"].last().unwrap(),
+    );
+    assert!(
+        o.traffic.transits[1].arrived_s.is_some() || fast[1] > slow[1],
+        "{fast:?} {slow:?}"
+    );
+    // Until it agreed it stayed behind the slow ship: its midship never level with the other's.
+    let behind = o.tracks["fast-1"]
+        .iter()
+        .filter(|r| r[0] < agreed)
+        .all(|r| {
+            let s = o.tracks["slow-0"]
+                .iter()
+                .find(|q| q[0] >= r[0] - 1e-9)
+                .unwrap();
+            s[1] - r[1] > 120.0
+        });
+    assert!(behind);
+}
+
+#[test]
+fn at_the_passing_place_the_ship_waits_for_the_reach_to_clear() {
+    let o = run("passing-place.toml", |t| t);
+    o.safe();
+    // The eastbound ship is told to wait for the westbound one (world id 0), and goes on
+    // only after it.
+    let d = &o.decisions["eastbound-1"];
+    let wait = d
+        .iter()
+        .find(|d| d.rule == "meeting rule: alternating reach")
+        .unwrap();
+    assert_eq!((wait.part.name(), wait.counterpart), ("waiting", Some(0)));
+    let go = d.iter().find(|d| d.part.name() == "proceeding").unwrap();
+    // The westbound ship is out of the reach (its midship west of the siding's east end, at
+    // 2,500 m east) when the eastbound one goes on, and the eastbound one stopped in the
+    // siding, short of the reach, until then.
+    let west = o.tracks["westbound-0"]
+        .iter()
+        .find(|r| r[0] >= go.time_s - 1e-9)
+        .unwrap();
+    assert!(west[2] < 2500.0, "{west:?}");
+    let before: Vec<_> = o.tracks["eastbound-1"]
+        .iter()
+        .filter(|r| r[0] <= go.time_s)
+        .collect();
+    assert!(
+        before.iter().all(|r| r[2] < 2500.0 - 120.0),
+        "{:?}",
+        before.last()
+    );
+    // Stopped: under half a knot (0.25 m/s) for a minute or more.
+    let stopped = before.iter().filter(|r| r[3].abs() < 0.25).count();
+    assert!(stopped as f64 * 0.1 >= 60.0, "{stopped}");
+    // Both reach their ends.
+    assert!(o.traffic.transits.iter().all(|t| t.arrived_s.is_some()));
+}

@@ -265,10 +265,12 @@ impl RouteFollower {
         } else {
             Behaviour::FollowingRoute
         };
+        let mut keeping = false;
         if let Some(a) = felt.ahead {
             let follow = (a.speed_m_s + (a.gap_m - p.follow_gap_m) / p.follow_time_s).max(0.0);
             if follow < u_d {
                 u_d = follow;
+                keeping = true;
                 self.behaviour = Behaviour::KeepingDistance;
             }
         }
@@ -321,6 +323,13 @@ impl RouteFollower {
         if self.arrived {
             self.behaviour = Behaviour::Arrived;
         }
-        v.rps_order = self.speed.order(u_d, v.state[3], dt, v.ship.max_rps);
+        // Stopping short of a reach, or keeping distance to a ship ahead: braking.
+        let braking = wait.is_some() || keeping;
+        v.rps_order = if braking {
+            self.speed
+                .order_braking(u_d, v.state[3], dt, v.ship.max_rps)
+        } else {
+            self.speed.order(u_d, v.state[3], dt, v.ship.max_rps)
+        };
     }
 }

@@ -8,7 +8,8 @@
 //! integral takes up what the proportion misses (shallower water, a squatting hull).
 //!
 //! Choices: Kp = n0 / U0 (the feedforward's own slope: 1 m/s of error adds the revolutions of
-//! 1 m/s; [`BRAKING_GAIN`] times that for an excess of speed) and
+//! 1 m/s; [`BRAKING_GAIN`] times that for an excess of speed when stopping or keeping
+//! distance) and
 //! Ti = 60 s, slower than the ship's surge response so the loop does not overshoot;
 //! the integral is frozen while the order is at a limit, and while the speed is more than
 //! [`INTEGRATE_WITHIN_M_S`] off the desired speed, its term is bounded by that speed, and it
@@ -35,10 +36,14 @@ pub struct SpeedPi {
 /// feedforward terms bring the speed this close.
 pub const INTEGRATE_WITHIN_M_S: f64 = 1.0;
 
-/// How much harder the proportional term orders astern for an excess of speed (a choice: a ship running up on a slower one, or on a
-/// stop, needs astern power; resistance alone takes minutes to shed a knot, and the
-/// feedforward's own slope orders little astern).
-pub const BRAKING_GAIN: f64 = 1.0;
+/// How much harder the proportional term orders astern for an excess of speed when the
+/// helmsman means to stop or to keep his distance ([`SpeedPi::order_braking`]; a choice: a
+/// ship running up on a slower one, or on a stop, needs astern power, while resistance alone
+/// takes minutes to shed a knot and the feedforward's own slope orders little astern). Not
+/// for easing to a lower speed limit, where the astern order would take the flow off the
+/// rudder in the middle of a bend: with it there, a ship of the bundled harbour hour leaves
+/// its lane.
+pub const BRAKING_GAIN: f64 = 10.0;
 
 /// Default integral time of [`SpeedPi`], s.
 pub const DEFAULT_TI_S: f64 = 60.0;
@@ -58,9 +63,18 @@ impl SpeedPi {
     /// The revolutions to order for desired speed `u_d` at surge speed `u`, over a step of
     /// `dt` s, within [-`max_rps`, `max_rps`].
     pub fn order(&mut self, u_d: f64, u: f64, dt: f64, max_rps: f64) -> f64 {
+        self.order_with(u_d, u, dt, max_rps, 1.0)
+    }
+
+    /// [`SpeedPi::order`] braking: an excess of speed ordered down [`BRAKING_GAIN`] times
+    /// harder, to stop or to keep distance.
+    pub fn order_braking(&mut self, u_d: f64, u: f64, dt: f64, max_rps: f64) -> f64 {
+        self.order_with(u_d, u, dt, max_rps, BRAKING_GAIN)
+    }
+
+    fn order_with(&mut self, u_d: f64, u: f64, dt: f64, max_rps: f64, braking: f64) -> f64 {
         let e = u_d - u;
-        // Braking: the proportional gain times BRAKING_GAIN on an excess of speed.
-        let brake = (BRAKING_GAIN - 1.0) * e.min(0.0);
+        let brake = (braking - 1.0) * e.min(0.0);
         let raw =
             |i: f64| self.ff_rps_per_m_s * u_d + self.kp_rps_per_m_s * (e + brake + i / self.ti_s);
         // The integral makes up at most INTEGRATE_WITHIN_M_S of speed, and is let go when
@@ -111,6 +125,25 @@ mod tests {
         let n = c.order(5.0, 3.5, 1.0, 10.0);
         assert!((n - (1.0 + 0.2 * (1.5 + 1.0 / 60.0))).abs() < 1e-12);
         assert_eq!(c.integral_m, 1.0);
+    }
+
+    #[test]
+    fn braking_orders_an_excess_of_speed_down_harder_and_nothing_else() {
+        let (mut a, mut b) = (SpeedPi::new(5.0, 1.0), SpeedPi::new(5.0, 1.0));
+        // 2 m/s too fast, beyond the integral's band: feedforward of 3 m/s, less the error
+        // once (order) or BRAKING_GAIN times (braking), at 0.2 rev/s per m/s.
+        let (n, m) = (
+            a.order(3.0, 5.0, 0.1, 10.0),
+            b.order_braking(3.0, 5.0, 0.1, 10.0),
+        );
+        assert!((n - 0.2 * (3.0 - 2.0)).abs() < 1e-12);
+        assert!((m - 0.2 * (3.0 - 2.0 * BRAKING_GAIN)).abs() < 1e-12);
+        // Too slow: the same order either way.
+        let (mut a, mut b) = (SpeedPi::new(5.0, 1.0), SpeedPi::new(5.0, 1.0));
+        assert_eq!(
+            a.order(5.0, 4.5, 0.1, 10.0),
+            b.order_braking(5.0, 4.5, 0.1, 10.0)
+        );
     }
 
     #[test]
