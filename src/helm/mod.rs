@@ -1,11 +1,13 @@
 //! Helmsmen: what orders the rudder and the engine (design.md step 5).
 //!
-//! Scripted helmsmen: none (the initial orders hold), constant orders, and the
-//! proportional-derivative heading keeper of thesis section 4.2.2 ([`pd`]); and the traffic's
+//! Helmsmen of a vessel scenario: none (the initial orders hold), constant orders, and the
+//! proportional-derivative heading keeper of thesis section 4.2.2 ([`pd`]); the traffic's
 //! route helmsman ([`route`]: line-of-sight guidance [`los`], the PD keeper on its course, PI
-//! speed control [`speed`]). Collision avoidance (issue 7) is being built behind the same
-//! [`Helm::orders`]: so far its threat assessment ([`threat`]: CPA and TCPA, the vessel's
-//! part under COLREG rules 13 to 17, domain violation), not yet acted on.
+//! speed control [`speed`]), with collision avoidance under the COLREG rules ([`threat`]:
+//! CPA, TCPA, each ship's part, domain violation; [`colreg`]: what it does about them) and
+//! the reaches' meeting rules ([`reach`]); and any of them under a timeline of scripted
+//! orders ([`script`]). Every decision is kept with its rule, reason and counterpart
+//! ([`decision`]).
 
 pub mod colreg;
 pub mod decision;
@@ -13,6 +15,7 @@ pub mod los;
 pub mod pd;
 pub mod reach;
 pub mod route;
+pub mod script;
 pub mod speed;
 pub mod threat;
 
@@ -161,9 +164,14 @@ impl Behaviour {
 #[derive(Debug, Clone, PartialEq)]
 pub enum Helm {
     None,
-    Constant { rudder: f64, rps: Option<f64> },
+    Constant {
+        rudder: f64,
+        rps: Option<f64>,
+    },
     PdHeading(pd::HeadingKeeper),
     Route(route::RouteFollower),
+    /// A helmsman under scripted orders ([`script`]).
+    Scripted(Box<script::Scripted>),
 }
 
 impl Helm {
@@ -208,6 +216,7 @@ impl Helm {
                 v.rudder_order = k.rudder_order(v.state[2], v.state[5], v.ship.rudder.max);
             }
             Helm::Route(r) => r.orders(v, felt, dt),
+            Helm::Scripted(s) => s.orders(v, felt, dt),
         }
     }
 
@@ -215,6 +224,7 @@ impl Helm {
     pub fn decisions(&self) -> &[decision::Decision] {
         match self {
             Helm::Route(r) => &r.decisions,
+            Helm::Scripted(s) => s.decisions(),
             _ => &[],
         }
     }
@@ -223,6 +233,7 @@ impl Helm {
     pub fn route(&self) -> Option<&route::RouteFollower> {
         match self {
             Helm::Route(r) => Some(r),
+            Helm::Scripted(s) => s.base.route(),
             _ => None,
         }
     }
@@ -231,16 +242,16 @@ impl Helm {
     pub fn route_mut(&mut self) -> Option<&mut route::RouteFollower> {
         match self {
             Helm::Route(r) => Some(r),
+            Helm::Scripted(s) => s.base.route_mut(),
             _ => None,
         }
     }
 
     /// What the helmsman counts as a threat, if it avoids collisions.
     pub fn threat_params(&self) -> Option<&threat::ThreatParams> {
-        match self {
-            Helm::Route(r) => r.params.avoidance.as_ref().map(|a| &a.threat),
-            _ => None,
-        }
+        self.route()
+            .filter(|r| r.avoiding)
+            .and_then(|r| r.params.avoidance.as_ref().map(|a| &a.threat))
     }
 
     /// What the helmsman is doing now (after this step's orders).
@@ -250,11 +261,12 @@ impl Helm {
             Helm::Constant { .. } => Behaviour::ConstantOrders,
             Helm::PdHeading(_) => Behaviour::HeadingKeeping,
             Helm::Route(r) => r.behaviour,
+            Helm::Scripted(s) => s.behaviour(),
         }
     }
 
     /// Whether the helmsman has brought the vessel to the end of its route.
     pub fn arrived(&self) -> bool {
-        matches!(self, Helm::Route(r) if r.arrived)
+        self.route().is_some_and(|r| r.arrived)
     }
 }

@@ -179,6 +179,9 @@ pub struct RouteFollower {
     pub reach: ReachKeeper,
     /// The midship's distance along the track, m.
     pub along_m: f64,
+    /// Collision avoidance (and the safe speed) acted on, if the settings have it: a
+    /// scripted order can turn it off ([`super::script`]).
+    pub avoiding: bool,
 }
 
 impl RouteFollower {
@@ -207,6 +210,7 @@ impl RouteFollower {
             decisions: Vec::new(),
             reach: ReachKeeper::default(),
             along_m: 0.0,
+            avoiding: true,
         }
     }
 
@@ -229,7 +233,8 @@ impl RouteFollower {
     /// to the vessel ahead in the lane, and avoiding the most pressing threat.
     pub fn orders(&mut self, v: &mut Vessel, felt: &Felt, dt: f64) {
         let p = &*self.params;
-        let avoid = p.avoidance.map(|a| {
+        let avoidance = p.avoidance.filter(|_| self.avoiding);
+        let avoid = avoidance.map(|a| {
             self.avoider.orders(
                 &a,
                 felt.threat,
@@ -301,10 +306,7 @@ impl RouteFollower {
             u_d = u_d.min(cap);
         }
         // Safe speed for the depth (rule 6): what leaves the net UKC below Barrass's squat.
-        if let Some(safe) = p
-            .avoidance
-            .and_then(|a| safe_speed_cap(&a, v, felt.local.depth_m, u_d))
-        {
+        if let Some(safe) = avoidance.and_then(|a| safe_speed_cap(&a, v, felt.local.depth_m, u_d)) {
             u_d = safe;
             self.behaviour = Behaviour::SafeSpeed;
         }

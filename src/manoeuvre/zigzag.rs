@@ -30,6 +30,17 @@ pub struct Zigzag {
     pub track: Vec<Sample>,
 }
 
+/// The side the rudder is put to next in a zig-zag: reversed once the heading has changed
+/// `check_deg` to the side it is put to (`side` +1 starboard, -1 port; `change_deg` from the
+/// initial heading, positive to starboard).
+pub fn reversed_side(side: f64, change_deg: f64, check_deg: f64) -> f64 {
+    if side * change_deg >= check_deg {
+        -side
+    } else {
+        side
+    }
+}
+
 /// Zig-zag with rudder `rudder_deg` and heading check `check_deg` (10/10, 20/20, ...),
 /// starboard first for a positive rudder angle, port first for a negative one.
 pub fn run(setup: &Setup, rudder_deg: f64, check_deg: f64, src: &Sources) -> Result<Zigzag, Error> {
@@ -47,7 +58,7 @@ pub fn run(setup: &Setup, rudder_deg: f64, check_deg: f64, src: &Sources) -> Res
         run.step()?;
         let h = deg(run.vessel.state[2]);
         let t = run.vessel.time;
-        if side * h >= check_deg {
+        if reversed_side(side, h, check_deg) != side {
             reversals.push(t);
             side = -side;
             run.vessel.rudder_order = rad(side * a);

@@ -128,6 +128,9 @@ pub struct ArrivalSpec {
     pub to: Vec<DestinationSpec>,
     #[serde(default)]
     pub fleet: Option<Vec<String>>,
+    /// Scripted orders for every vessel of the stream ([`crate::helm::script`]).
+    #[serde(default)]
+    pub orders: Vec<crate::helm::script::OrderSpec>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -236,6 +239,7 @@ impl Scenario {
         let node = |id: &str, field: String| fw.node_or_error(id, src, &field);
         let mut streams = Vec::new();
         let mut fields = Vec::new();
+        let mut stream_orders = Vec::new();
         for (i, a) in spec.arrivals.iter().enumerate() {
             let k = |s: &str| format!("traffic.arrivals[{i}].{s}");
             let at = node(&a.at, k("at"))?;
@@ -366,6 +370,9 @@ impl Scenario {
                     }
                 }
             }
+            let orders = crate::helm::script::orders(&a.orders, true, &k("orders"))
+                .map_err(|(field, problem, fix)| InputError::new(src, field, problem, fix))?;
+            stream_orders.push(orders);
             streams.push((
                 at,
                 Stream {
@@ -401,6 +408,7 @@ impl Scenario {
             duration_s: duration,
             source: src.to_string(),
             stream_fields: fields,
+            stream_orders,
         };
         Ok(Traffic::new(world, setup)?)
     }

@@ -12,7 +12,6 @@ use serde_json::{Value, json};
 
 use super::Scenario;
 use crate::error::Error;
-use crate::helm::Helm;
 use crate::record::mcap::{RecordOptions, RecordStats, Recorder};
 use crate::traffic::Traffic;
 use crate::units::{ms_to_kn, rps_to_rpm};
@@ -62,10 +61,7 @@ fn record(
             .or_insert_with(|| (v.name.clone(), Vec::new()))
             .1
             .push([v.state[0], v.state[1]]);
-        let xt = match &w.helms[i] {
-            Helm::Route(r) => r.cross_track_m,
-            _ => 0.0,
-        };
+        let xt = w.helms[i].route().map_or(0.0, |r| r.cross_track_m);
         let _ = write!(
             out,
             "{:.1},{},{},{:.2},{:.2},{:.3},{:.3},{:.2},{:.2},{:.3},{:.4},{:.2}",

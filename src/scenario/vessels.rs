@@ -111,6 +111,9 @@ pub struct VesselSpec {
     pub trim_m: Option<f64>,
     #[serde(default)]
     pub helm: HelmSpec,
+    /// Scripted orders over the helmsman ([`crate::helm::script`]).
+    #[serde(default)]
+    pub orders: Vec<crate::helm::script::OrderSpec>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -385,6 +388,19 @@ impl Scenario {
                         "give constant orders (kind = \"constant\") or a PD helmsman instead",
                     )
                 })?;
+                let orders = crate::helm::script::orders(
+                    &spec.orders,
+                    false,
+                    &format!("vessel[{i}].orders"),
+                )
+                .map_err(|(field, problem, fix)| InputError::new(src, field, problem, fix))?;
+                let helm = if orders.is_empty() {
+                    helm
+                } else {
+                    Helm::Scripted(Box::new(crate::helm::script::Scripted::new(
+                        helm, orders, 0.0,
+                    )))
+                };
                 helms.push(helm);
                 vessels.push(v);
             }

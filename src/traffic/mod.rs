@@ -29,6 +29,7 @@ use crate::fairway::route::{self, Cost};
 use crate::helm::los::Track;
 use crate::helm::reach::Span;
 use crate::helm::route::{RouteFollower, RouteHelmSpec, RouteParams};
+use crate::helm::script::Scripted;
 use crate::helm::{Helm, neutral_rudder};
 use crate::ship::{ModelOptions, Ship, Vessel, Water};
 use crate::units::kn_to_ms;
@@ -105,6 +106,9 @@ pub struct Setup {
     /// The scenario file and the field of each stream, for errors.
     pub source: String,
     pub stream_fields: Vec<String>,
+    /// Each stream's scripted orders, given to every vessel of it (none: its route helmsman
+    /// alone).
+    pub stream_orders: Vec<Arc<[crate::helm::script::Order]>>,
 }
 
 /// A traffic run in progress.
@@ -416,8 +420,24 @@ impl Traffic {
         })?;
         v.rudder = neutral;
         v.rudder_order = neutral;
-        let helm = RouteFollower::new(track, params.clone(), &v, entry.service_speed_m_s, neutral);
-        Ok(Some((v, Helm::Route(helm))))
+        let helm = Helm::Route(RouteFollower::new(
+            track,
+            params.clone(),
+            &v,
+            entry.service_speed_m_s,
+            neutral,
+        ));
+        let orders = &self.setup.stream_orders[a.stream];
+        let helm = if orders.is_empty() {
+            helm
+        } else {
+            Helm::Scripted(Box::new(Scripted::new(
+                helm,
+                orders.clone(),
+                self.world.time,
+            )))
+        };
+        Ok(Some((v, helm)))
     }
 
     fn update_transits(&mut self) {
@@ -428,7 +448,7 @@ impl Traffic {
             t.min_ukc_m = t.min_ukc_m.min(f.ukc_m);
             t.max_squat_m = t.max_squat_m.max(v.sensed.squat.max_m());
             t.max_rudder_deg = t.max_rudder_deg.max(v.rudder.abs().to_degrees());
-            if let Helm::Route(r) = h {
+            if let Some(r) = h.route() {
                 t.max_cross_track_m = t.max_cross_track_m.max(r.cross_track_m.abs());
             }
             t.stranded |= w.stranded[i];

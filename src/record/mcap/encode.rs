@@ -11,7 +11,6 @@ use rayon::prelude::*;
 use super::file::{Segment, frame_message};
 use super::state::{VesselState, encode_state, timestamp};
 use super::{Change, Recorder, scene};
-use crate::helm::Helm;
 use crate::world::World;
 
 /// Vessels per group.
@@ -139,10 +138,7 @@ impl Recorder {
                             || exceeded & !tr.validity_reported != 0
                             || decisions != tr.decisions_logged,
                     };
-                    let xt = match helm {
-                        Helm::Route(r) => r.cross_track_m,
-                        _ => 0.0,
-                    };
+                    let xt = helm.route().map_or(0.0, |r| r.cross_track_m);
                     let state = VesselState::of(id, v, f, behaviour, xt, t);
                     let seg = &mut group.records;
                     let at = seg.bytes.len() as u32;
