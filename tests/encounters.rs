@@ -70,7 +70,11 @@ impl Outcome {
 /// Run bundled scenario `file`, its text changed by `edit`.
 fn run(file: &str, edit: impl Fn(String) -> String) -> Outcome {
     let text = edit(std::fs::read_to_string(dir().join(file)).unwrap());
-    let s = Scenario::parse(&text, file, &dir()).unwrap();
+    run_scenario(Scenario::parse(&text, file, &dir()).unwrap())
+}
+
+/// Run a traffic scenario to its end, watching it.
+fn run_scenario(s: Scenario) -> Outcome {
     let mut traffic = s.prepare_traffic().unwrap();
     let mut o = Outcome {
         traffic: traffic.clone(),
@@ -257,4 +261,43 @@ fn at_the_passing_place_the_ship_waits_for_the_reach_to_clear() {
     assert!(stopped as f64 * 0.1 >= 60.0, "{stopped}");
     // Both reach their ends.
     assert!(o.traffic.transits.iter().all(|t| t.arrived_s.is_some()));
+}
+
+/// The passing-place scenario with its reach two-way under a sum-of-beams limit of `limit_m`
+/// instead of alternating (its lanes 15 m either side of the centreline, not the default
+/// 25 m, for 26 m beams in 100 m), from a copy in a directory of its own.
+fn beam_limited(limit_m: f64) -> Outcome {
+    let tmp = std::env::temp_dir().join(format!(
+        "narrows-beams-{}-{limit_m}",
+        std::process::id()
+    ));
+    std::fs::create_dir_all(&tmp).unwrap();
+    let fairway = std::fs::read_to_string(dir().join("siding.toml"))
+        .unwrap()
+        .replace(
+            "traffic = \"alternating\"",
+            &format!("max_beam_sum_m = {limit_m:.1}\nlane_offset_m = 15.0"),
+        );
+    std::fs::write(tmp.join("siding.toml"), fairway).unwrap();
+    let text = std::fs::read_to_string(dir().join("passing-place.toml")).unwrap();
+    let s = Scenario::parse(&text, "passing-place.toml", &tmp).unwrap();
+    let o = run_scenario(s);
+    std::fs::remove_dir_all(&tmp).unwrap();
+    o
+}
+
+#[test]
+fn the_sum_of_beams_limit_makes_two_ships_too_wide_to_meet_wait_and_lets_narrower_ones_meet() {
+    // Two thesis ships, 26 m each: 52 m of beams.
+    let wide = beam_limited(50.0);
+    wide.safe();
+    let d = &wide.decisions["eastbound-1"];
+    let wait = d.iter().find(|d| d.part.name() == "waiting").unwrap();
+    assert_eq!((wait.rule, wait.counterpart), ("meeting rule: sum of beams", Some(0)));
+    let room = beam_limited(60.0);
+    assert!(
+        room.decisions.values().flatten().all(|d| d.part.name() != "waiting"),
+        "{:?}",
+        room.decisions
+    );
 }

@@ -384,6 +384,22 @@ fn bad_fairways() {
         "colour",
         "unknown field",
     );
+    // The meeting rules and the lane.
+    bad(
+        &STRAIGHT.replace("depth_m = 10.44", "depth_m = 10.44\nmax_beam_sum_m = -40.0"),
+        "leg[0].max_beam_sum_m",
+        "not above zero",
+    );
+    bad(
+        &STRAIGHT.replace("depth_m = 10.44", "depth_m = 10.44\nlane_offset_m = 1e4"),
+        "leg[0].lane_offset_m",
+        "half the bottom width",
+    );
+    bad(
+        &STRAIGHT.replace("depth_m = 10.44", "depth_m = 10.44\ntraffic = \"one_at_a_time\""),
+        "traffic",
+        "unknown variant",
+    );
     // GeoJSON: a polygon is neither a node nor a leg.
     let poly = r#"{"type":"FeatureCollection","coordinates":"metric","features":[{"type":"Feature","geometry":{"type":"Polygon","coordinates":[[[0,0],[1,0],[1,1],[0,0]]]},"properties":{"id":"x"}}]}"#;
     let e = geojson_file::parse(poly, "bad.geojson").unwrap_err();
@@ -404,6 +420,10 @@ fn bundled_fairways_load() {
         ("thesis-channel/fairway.toml", 1, (10.44, 10.44)),
         ("kiel-canal/fairway.toml", 5, (11.0, 11.0)),
         ("harbour/fairway.geojson", 7, (12.0, 16.0)),
+        ("encounters/two-way-channel.toml", 1, (12.0, 12.0)),
+        ("encounters/narrow-then-wide.toml", 2, (12.0, 12.0)),
+        ("encounters/siding.toml", 3, (12.0, 12.0)),
+        ("encounters/junction.toml", 4, (12.0, 12.0)),
     ] {
         let f = Fairway::load(&root.join(path)).unwrap();
         assert_eq!(f.legs.len(), legs, "{path}");
