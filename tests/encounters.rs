@@ -7,6 +7,7 @@ use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 use narrows::fairway::dist;
+use narrows::helm::Behaviour;
 use narrows::helm::decision::Decision;
 use narrows::scenario::Scenario;
 use narrows::traffic::Traffic;
@@ -30,6 +31,8 @@ struct Outcome {
     decisions: BTreeMap<String, Vec<Decision>>,
     /// Each vessel's track, by name: (t, north, east, speed).
     tracks: BTreeMap<String, Vec<[f64; 4]>>,
+    /// Each vessel's helm behaviours, by name, as they came.
+    behaviours: BTreeMap<String, Vec<Behaviour>>,
 }
 
 impl Outcome {
@@ -82,6 +85,7 @@ fn run_scenario(s: Scenario) -> Outcome {
         at_s: 0.0,
         decisions: BTreeMap::new(),
         tracks: BTreeMap::new(),
+        behaviours: BTreeMap::new(),
     };
     while !traffic.done() {
         traffic.step().unwrap();
@@ -101,6 +105,10 @@ fn run_scenario(s: Scenario) -> Outcome {
                 .entry(v.name.clone())
                 .or_default()
                 .push([w.time, p[0], p[1], v.state[3]]);
+            let b = o.behaviours.entry(v.name.clone()).or_default();
+            if b.last() != Some(&w.helms[i].behaviour()) {
+                b.push(w.helms[i].behaviour());
+            }
         }
     }
     o.traffic = traffic;
@@ -267,10 +275,7 @@ fn at_the_passing_place_the_ship_waits_for_the_reach_to_clear() {
 /// instead of alternating (its lanes 15 m either side of the centreline, not the default
 /// 25 m, for 26 m beams in 100 m), from a copy in a directory of its own.
 fn beam_limited(limit_m: f64) -> Outcome {
-    let tmp = std::env::temp_dir().join(format!(
-        "narrows-beams-{}-{limit_m}",
-        std::process::id()
-    ));
+    let tmp = std::env::temp_dir().join(format!("narrows-beams-{}-{limit_m}", std::process::id()));
     std::fs::create_dir_all(&tmp).unwrap();
     let fairway = std::fs::read_to_string(dir().join("siding.toml"))
         .unwrap()
@@ -293,11 +298,76 @@ fn the_sum_of_beams_limit_makes_two_ships_too_wide_to_meet_wait_and_lets_narrowe
     wide.safe();
     let d = &wide.decisions["eastbound-1"];
     let wait = d.iter().find(|d| d.part.name() == "waiting").unwrap();
-    assert_eq!((wait.rule, wait.counterpart), ("meeting rule: sum of beams", Some(0)));
+    assert_eq!(
+        (wait.rule, wait.counterpart),
+        ("meeting rule: sum of beams", Some(0))
+    );
     let room = beam_limited(60.0);
     assert!(
-        room.decisions.values().flatten().all(|d| d.part.name() != "waiting"),
+        room.decisions
+            .values()
+            .flatten()
+            .all(|d| d.part.name() != "waiting"),
         "{:?}",
         room.decisions
+    );
+}
+
+#[test]
+fn in_a_crowd_the_speed_is_held_down_and_not_otherwise() {
+    // A convoy of three thesis ships from the south of the two-way channel, each two
+    // minutes after the one before (about 500 m apart), and one from the north: where the
+    // southbound ship meets the convoy, the convoy's middle ship has three ships within 6 L
+    // and slows for the crowd, toward 0.75 of its 8 kn, for as long as it lasts. With
+    // crowd_vessels = 0 it keeps 8 kn.
+    let convoy = |t: String| {
+        t.replace(
+            "at = \"south\"\ntimes_s = [0.0]",
+            "at = \"south\"\ntimes_s = [0.0, 120.0, 240.0]",
+        )
+        .replace("duration_s = 1600.0", "duration_s = 900.0")
+    };
+    let slowest = |o: &Outcome, n: &str| {
+        o.tracks[n]
+            .iter()
+            .map(|r| r[3])
+            .fold(f64::INFINITY, f64::min)
+    };
+    let crowd = run("head-on.toml", |t| {
+        convoy(t) + "\n[traffic.helm.avoidance]\ncrowd_range_l = 6.0\n"
+    });
+    crowd.safe();
+    let middle = crowd
+        .tracks
+        .keys()
+        .find(|n| {
+            let t = crowd
+                .traffic
+                .transits
+                .iter()
+                .find(|t| &t.vessel == *n)
+                .unwrap();
+            t.from == "south" && t.due_s == 120.0
+        })
+        .unwrap()
+        .clone();
+    assert!(
+        crowd.behaviours[&middle].contains(&Behaviour::SafeSpeed),
+        "{:?}",
+        crowd.behaviours
+    );
+    assert!(
+        slowest(&crowd, &middle) < 0.96 * 4.116,
+        "{}",
+        slowest(&crowd, &middle)
+    );
+    let free = run("head-on.toml", |t| {
+        convoy(t) + "\n[traffic.helm.avoidance]\ncrowd_range_l = 6.0\ncrowd_vessels = 0\n"
+    });
+    assert!(!free.behaviours[&middle].contains(&Behaviour::SafeSpeed));
+    assert!(
+        slowest(&free, &middle) > 0.98 * 4.116,
+        "{}",
+        slowest(&free, &middle)
     );
 }

@@ -396,7 +396,10 @@ fn bad_fairways() {
         "half the bottom width",
     );
     bad(
-        &STRAIGHT.replace("depth_m = 10.44", "depth_m = 10.44\ntraffic = \"one_at_a_time\""),
+        &STRAIGHT.replace(
+            "depth_m = 10.44",
+            "depth_m = 10.44\ntraffic = \"one_at_a_time\"",
+        ),
         "traffic",
         "unknown variant",
     );

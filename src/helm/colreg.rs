@@ -67,6 +67,14 @@ pub struct AvoidanceSpec {
     /// leaves this much net under-keel clearance, in own draughts, below Barrass's maximum
     /// squat ([`safe_speed_m_s`]). 0 turns it off.
     pub safe_ukc_t: f64,
+    /// Safe speed for the traffic's density (rule 6(a)(ii)): with this many other ships or
+    /// more within [`AvoidanceSpec::crowd_range_l`], the speed is held to
+    /// [`AvoidanceSpec::crowd_speed`] of the service speed. 0 turns it off.
+    pub crowd_vessels: u32,
+    /// The range the crowd is counted in, own lengths, midship to midship.
+    pub crowd_range_l: f64,
+    /// The speed in a crowd, a fraction of the service speed.
+    pub crowd_speed: f64,
 }
 
 impl Default for AvoidanceSpec {
@@ -81,6 +89,9 @@ impl Default for AvoidanceSpec {
             give_way_speed: 0.5,
             clear_s: 30.0,
             safe_ukc_t: 0.1,
+            crowd_vessels: 3,
+            crowd_range_l: 4.0,
+            crowd_speed: 0.75,
         }
     }
 }
@@ -118,6 +129,20 @@ pub fn safe_speed_cap(a: &Avoidance, v: &Vessel, depth_m: f64, u_m_s: f64) -> Op
     (safe < u_m_s).then_some(safe)
 }
 
+/// The safe speed in a crowd (rule 6(a)(ii), the density of traffic): a fraction of the
+/// service speed `service_m_s` when `neighbours` other ships or more are within the crowd
+/// range, if that is below the desired `u_m_s`. A choice, with its defaults: 3 ships within
+/// 4 L (midship to midship), 0.75 of the service speed; none of the sources gives numbers.
+pub fn crowd_speed_cap(
+    a: &Avoidance,
+    neighbours: u32,
+    service_m_s: f64,
+    u_m_s: f64,
+) -> Option<f64> {
+    let cap = a.crowd_speed * service_m_s;
+    (a.crowd_vessels > 0 && neighbours >= a.crowd_vessels && cap < u_m_s).then_some(cap)
+}
+
 /// [`AvoidanceSpec`] for a ship of given length and beam, in SI units.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Avoidance {
@@ -129,6 +154,10 @@ pub struct Avoidance {
     pub clear_s: f64,
     /// Net under-keel clearance kept by the safe speed, m (0: off).
     pub safe_ukc_m: f64,
+    /// Ships within the crowd range that make a crowd (0: off), and the speed there, a
+    /// fraction of the service speed.
+    pub crowd_vessels: u32,
+    pub crowd_speed: f64,
 }
 
 impl Avoidance {
@@ -143,6 +172,11 @@ impl Avoidance {
                 perception_range_m: 2.0 * (INTERACTION_RANGE_L + PERCEPTION_AHEAD_L + 0.5) * lpp,
                 passing_distance_m: spec.passing_distance_b * beam,
                 horizon_s: spec.horizon_s,
+                crowd_range_m: if spec.crowd_vessels > 0 {
+                    spec.crowd_range_l * lpp
+                } else {
+                    0.0
+                },
             },
             max_offset_m: spec.starboard_offset_b * beam,
             bank_clearance_m: spec.bank_clearance_b * beam,
@@ -150,6 +184,8 @@ impl Avoidance {
             give_way_speed: spec.give_way_speed,
             clear_s: spec.clear_s,
             safe_ukc_m: spec.safe_ukc_t * draught,
+            crowd_vessels: spec.crowd_vessels,
+            crowd_speed: spec.crowd_speed,
         })
     }
 }

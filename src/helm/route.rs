@@ -19,7 +19,7 @@ use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 
 use super::Behaviour;
-use super::colreg::{Avoidance, AvoidanceSpec, Avoider, safe_speed_cap};
+use super::colreg::{Avoidance, AvoidanceSpec, Avoider, crowd_speed_cap, safe_speed_cap};
 use super::decision::Decision;
 use super::los::{Los, Track};
 use super::pd::HeadingKeeper;
@@ -306,6 +306,13 @@ impl RouteFollower {
             u_d = u_d.min(cap);
         }
         // Safe speed for the depth (rule 6): what leaves the net UKC below Barrass's squat.
+        // And for the traffic's density (rule 6(a)(ii)).
+        if let Some(safe) =
+            avoidance.and_then(|a| crowd_speed_cap(&a, felt.crowd, self.service_speed_m_s, u_d))
+        {
+            u_d = safe;
+            self.behaviour = Behaviour::SafeSpeed;
+        }
         if let Some(safe) = avoidance.and_then(|a| safe_speed_cap(&a, v, felt.local.depth_m, u_d)) {
             u_d = safe;
             self.behaviour = Behaviour::SafeSpeed;

@@ -175,6 +175,9 @@ pub struct ThreatParams {
     pub passing_distance_m: f64,
     /// A CPA further ahead than this is not acted on yet, s.
     pub horizon_s: f64,
+    /// Neighbours whose midships are within this are counted for the traffic's density
+    /// (rule 6(a)(ii)), m (0: not counted).
+    pub crowd_range_m: f64,
 }
 
 /// A neighbour that needs watching: its CPA, own's part, and whether it is inside own's domain.
@@ -334,6 +337,7 @@ mod tests {
             perception_range_m: 3000.0,
             passing_distance_m: 100.0,
             horizon_s: 600.0,
+            crowd_range_m: 0.0,
         };
         let domain = Domain::None;
         let a = hull(0.0, 0.0, 0.0, 5.0);

@@ -32,6 +32,9 @@
 //! give_way_speed = 0.5             # a give-way vessel's speed, share of its service speed
 //! clear_s = 30.0                   # the move is held this long after the CPA
 //! safe_ukc_t = 0.1                 # safe speed: net UKC kept below Barrass's squat, draughts (0: off)
+//! crowd_vessels = 3                # safe speed in a crowd: this many ships or more near (0: off)
+//! crowd_range_l = 4.0              # ... within this, own lengths, midship to midship
+//! crowd_speed = 0.75               # ... hold this share of the service speed
 //!
 //! [[traffic.fleet]]
 //! ship = "thesis"                  # bundled name or ship file
@@ -45,6 +48,7 @@
 //! per_hour = 6.0                   # Poisson; or times_s = [0.0, 600.0] (a schedule)
 //! to = [{ node = "berth-2", weight = 2.0 }, { node = "berth-3" }]
 //! fleet = ["coaster"]              # which fleet entries (default: all, by weight)
+//! orders = [{ after_s = 60.0, avoidance = false }]   # scripted orders for each (helm::script)
 //! ```
 
 use serde::{Deserialize, Serialize};
@@ -97,6 +101,7 @@ fn check_avoidance(c: &Checker, field: &str, a: &AvoidanceSpec) -> Result<(), In
         ("passing_distance_b", a.passing_distance_b),
         ("horizon_s", a.horizon_s),
         ("offset_rate_m_s", a.offset_rate_m_s),
+        ("crowd_range_l", a.crowd_range_l),
     ] {
         c.positive(&format!("{field}.{k}"), v)?;
     }
@@ -108,12 +113,12 @@ fn check_avoidance(c: &Checker, field: &str, a: &AvoidanceSpec) -> Result<(), In
     ] {
         c.non_negative(&format!("{field}.{k}"), v)?;
     }
-    c.within(
-        &format!("{field}.give_way_speed"),
-        a.give_way_speed,
-        0.0,
-        1.0,
-    )?;
+    for (k, v) in [
+        ("give_way_speed", a.give_way_speed),
+        ("crowd_speed", a.crowd_speed),
+    ] {
+        c.within(&format!("{field}.{k}"), v, 0.0, 1.0)?;
+    }
     Ok(())
 }
 

@@ -85,6 +85,8 @@ pub struct Felt {
     /// The most pressing threat among the pairs, for a helmsman that avoids collisions
     /// ([`crate::helm::threat`]).
     pub threat: Option<crate::helm::threat::Seen>,
+    /// Other ships within the helmsman's crowd range ([`crate::helm::colreg::crowd_speed_cap`]).
+    pub crowd: u32,
 }
 
 impl Felt {
@@ -98,6 +100,7 @@ impl Felt {
             ukc_m: f64::INFINITY,
             ahead: None,
             threat: None,
+            crowd: 0,
         }
     }
 }

@@ -139,6 +139,12 @@ impl World {
                     });
                 }
                 if let Some(p) = params
+                    && p.crowd_range_m > 0.0
+                {
+                    let (dx, dy) = (hulls[other].x - hulls[k].x, hulls[other].y - hulls[k].y);
+                    f.crowd += u32::from(dx * dx + dy * dy < p.crowd_range_m * p.crowd_range_m);
+                }
+                if let Some(p) = params
                     && let Some(t) = threat::assess(
                         (&hulls[k], &own_motion),
                         (&hulls[other], &threat::Motion::of_hull(&hulls[other])),
