@@ -371,3 +371,42 @@ fn in_a_crowd_the_speed_is_held_down_and_not_otherwise() {
         slowest(&free, &middle)
     );
 }
+
+#[test]
+fn a_ship_due_inside_a_taken_alternating_reach_waits_to_enter() {
+    // The westbound ship is due at the reach's east end at 600 s, when the eastbound one is
+    // in the reach (it enters it at about 610 s and needs 12 minutes to the end): it enters
+    // only once the eastbound ship has left, and they never meet in the reach.
+    let o = run("passing-place.toml", |t| {
+        t.replacen(
+            "times_s = [0.0]\nto = [{ node = \"west\" }]",
+            "times_s = [600.0]\nto = [{ node = \"west\" }]",
+            1,
+        )
+    });
+    o.safe();
+    let (west, east) = (
+        o.traffic
+            .transits
+            .iter()
+            .find(|t| t.from == "east")
+            .unwrap(),
+        o.traffic
+            .transits
+            .iter()
+            .find(|t| t.from == "west")
+            .unwrap(),
+    );
+    let entered = west.entered_s.unwrap();
+    assert!(entered > 700.0, "{west:?}");
+    let name = &east.vessel;
+    // The eastbound ship's midship is out of the reach (past the east end at 5.5 km, less
+    // half a length) when the westbound one enters.
+    let at = o.tracks[name].iter().find(|r| r[0] >= entered - 1e-9);
+    assert!(at.is_none_or(|r| r[2] > 5500.0 - 120.0), "{at:?}");
+    assert!(
+        o.decisions[&west.vessel]
+            .iter()
+            .all(|d| d.part.name() != "waiting")
+    );
+}

@@ -11,8 +11,10 @@
 //!   is inside the fairway even at a dead-end berth), heading along the lane, at its desired
 //!   speed there (service speed within the lane's limit) with the revolutions that hold it.
 //! - It enters only when no vessel's midship is within [`ENTRY_CLEARANCE_L`] of its own
-//!   lengths of the entry point; until then it waits in its stream's queue, first come first
-//!   served, and the wait is in its transit record.
+//!   lengths of the entry point, and, entering inside a reach with a meeting rule (at a berth
+//!   at the end of an alternating leg), when no ship coming the other way holds that reach;
+//!   until then it waits in its stream's queue, first come first served, and the wait is in
+//!   its transit record.
 //! - It has arrived when the route helmsman reaches the acceptance radius of the route's last
 //!   point, and leaves the world then. A stranded vessel stays where it is, an obstacle.
 
@@ -356,6 +358,9 @@ impl Traffic {
         {
             return Ok(None);
         }
+        if self.reach_taken(&track, ship) {
+            return Ok(None);
+        }
         let next = track.points[1];
         let psi = (next[1] - p[1]).atan2(next[0] - p[0]);
         let field = || format!("{}.at", self.setup.stream_fields[a.stream]);
@@ -438,6 +443,26 @@ impl Traffic {
             )))
         };
         Ok(Some((v, helm)))
+    }
+
+    /// Whether a vessel of `ship` entering at the start of `track` would enter a reach with a
+    /// meeting rule that a ship coming the other way, too wide to meet it, holds: it waits to
+    /// enter until that ship is out ([`crate::world::reaches`]).
+    fn reach_taken(&self, track: &Track, ship: &Ship) -> bool {
+        let Some(s) = track.spans.first().filter(|s| s.start_m <= 0.5 * ship.lpp) else {
+            return false;
+        };
+        let w = &self.world;
+        w.helms.iter().zip(&w.vessels).any(|(h, v)| {
+            h.route()
+                .and_then(|r| r.reach.claim.map(|c| (&r.track.spans[c.span], c)))
+                .is_some_and(|(o, c)| {
+                    o.leg == s.leg
+                        && o.forward != s.forward
+                        && (c.granted || c.inside)
+                        && !s.may_meet(v.ship.beam, ship.beam)
+                })
+        })
     }
 
     fn update_transits(&mut self) {
