@@ -212,6 +212,16 @@ fn the_overtaker_holds_back_in_the_narrow_reach_and_passes_where_it_widens() {
         .find(|r| r[0] >= agreed - 1e-9)
         .unwrap();
     assert!(at[1] > 2820.0, "agreed at {at:?}");
+    // The slow ship answers (rule 34(c)(ii)) and makes room (rule 9(e)(i)) once the fast one
+    // has agreed and is passing, not before.
+    let answered = o.decisions["slow-0"]
+        .iter()
+        .find(|d| d.rule == "rule 9(e)(i), 34(c)(ii)")
+        .map(|d| d.time_s);
+    assert!(
+        answered.is_some_and(|t| t > agreed),
+        "{answered:?} {agreed}"
+    );
     let (fast, slow) = (
         o.tracks["fast-1"].last().unwrap(),
         o.tracks["slow-0"].last().unwrap(),

@@ -20,12 +20,15 @@
 //!   (a choice: the helmsman does not see far enough ahead to know the reach is clear of
 //!   oncoming ships for the whole pass), it passes on the other
 //!   ship's port side, the agreement of rule 34(c) taken as given (the decision is logged as
-//!   the signal), and holds that move until it is well past (three times the time it took to
-//!   come up to the CPA). Where the reach is too narrow it does not pass: the keeping of
+//!   the signal), and holds that move until it is well past (the time to close the range and
+//!   two of its own lengths more at the speed it closes at, and `clear_s`). Where the reach is too narrow it does not pass: the keeping of
 //!   distance to the ship ahead in its lane holds it back ([`super::route`]);
 //! - a close pass with no encounter class (rule 8): away from the other ship, unless passing
 //!   it;
-//! - stand on (rule 17) and being overtaken: course and speed held.
+//! - being overtaken by a ship that is passing by agreement (its helmsman's behaviour is
+//!   overtaking): agreeing (the 34(c)(ii) signal is the decision's rule) and making room to
+//!   starboard, half of what the pass lacks of the passing distance (rule 9(e)(i));
+//! - stand on (rule 17), and being overtaken otherwise: course and speed held.
 //!
 //! Every decision, a new part against a new counterpart, is kept with its rule and reason
 //! ([`super::decision::Decision`]) and is the helmsman's behaviour until it is over.
@@ -154,6 +157,8 @@ pub struct Avoidance {
     pub clear_s: f64,
     /// Net under-keel clearance kept by the safe speed, m (0: off).
     pub safe_ukc_m: f64,
+    /// The ship's length, m.
+    pub length_m: f64,
     /// Ships within the crowd range that make a crowd (0: off), and the speed there, a
     /// fraction of the service speed.
     pub crowd_vessels: u32,
@@ -184,6 +189,7 @@ impl Avoidance {
             give_way_speed: spec.give_way_speed,
             clear_s: spec.clear_s,
             safe_ukc_m: spec.safe_ukc_t * draught,
+            length_m: lpp,
             crowd_vessels: spec.crowd_vessels,
             crowd_speed: spec.crowd_speed,
         })
@@ -294,11 +300,22 @@ impl Avoider {
                         >= abreast + a.threat.passing_distance_m + self.offset_m =>
                 {
                     self.target_m = -abreast;
-                    let passed = now_s + 3.0 * t.cpa.tcpa_s.max(0.0) + a.clear_s;
+                    // Passed when it has come up the range and two of its lengths more (a
+                    // length clear ahead) at the speed it closes at.
+                    let closing = t.cpa.relative_speed_m_s.max(0.1);
+                    let passed = now_s + (t.cpa.range_m + 2.0 * a.length_m) / closing + a.clear_s;
                     self.hold_until_s = self.hold_until_s.max(passed);
                     rule = "rule 13, 34(c)(i)";
                 }
                 Role::Overtaking if !self.overtaking() => rule = "rule 9(e)",
+                // Being overtaken by a ship that signalled and is passing (its helmsman
+                // overtaking by agreement): agree (rule 34(c)(ii)) and make room to starboard
+                // (rule 9(e)(i)), half of what the pass lacks of the passing distance.
+                Role::Overtaken if s.other_overtaking => {
+                    self.move_by(0.5 * lacking, a);
+                    self.hold_until_s = self.hold_until_s.max(until);
+                    rule = "rule 9(e)(i), 34(c)(ii)";
+                }
                 _ => {}
             }
             if self.current != Some((t.role, rule, s.other_id)) {

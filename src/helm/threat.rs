@@ -49,6 +49,8 @@ pub struct Cpa {
     pub dcpa_m: f64,
     /// Distance now, m.
     pub range_m: f64,
+    /// The other ship's speed relative to own's, m/s.
+    pub relative_speed_m_s: f64,
 }
 
 /// `other`'s position and velocity relative to `own`'s.
@@ -77,6 +79,7 @@ pub fn cpa(own: &Motion, other: &Motion) -> Cpa {
             tcpa_s: 0.0,
             dcpa_m: range_m,
             range_m,
+            relative_speed_m_s: w2.sqrt(),
         };
     }
     let tcpa_s = -(p[0] * w[0] + p[1] * w[1]) / w2;
@@ -85,6 +88,7 @@ pub fn cpa(own: &Motion, other: &Motion) -> Cpa {
         tcpa_s,
         dcpa_m: (at[0] * at[0] + at[1] * at[1]).sqrt(),
         range_m,
+        relative_speed_m_s: w2.sqrt(),
     }
 }
 
@@ -203,6 +207,9 @@ impl Threat {
 pub struct Seen {
     pub threat: Threat,
     pub other_id: usize,
+    /// The other ship was overtaking by agreement at the last step (its helmsman's
+    /// behaviour): the signal of rule 34(c)(i) heard.
+    pub other_overtaking: bool,
 }
 
 /// The threat `other` is to `own`, if any: within perception range, closing, and passing
@@ -289,7 +296,8 @@ mod tests {
             Cpa {
                 tcpa_s: 0.0,
                 dcpa_m: 500.0,
-                range_m: 500.0
+                range_m: 500.0,
+                relative_speed_m_s: 0.0,
             }
         );
         // Reciprocal courses, already past each other: the CPA is behind them.

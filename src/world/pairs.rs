@@ -157,6 +157,8 @@ impl World {
                     f.threat = Some(threat::Seen {
                         threat: t,
                         other_id: ids[other],
+                        other_overtaking: helms[other].behaviour()
+                            == crate::helm::Behaviour::Overtaking,
                     });
                 }
                 let Some(p) = o.pair else { continue };
