@@ -15,13 +15,9 @@ fn dir() -> PathBuf {
 }
 
 /// The Mariner (symmetric: no propeller-asymmetry terms) alone in deep water at 7.7 m/s,
-/// heading north, with `orders` (TOML array-of-tables lines).
-fn mariner(orders: &str, duration_s: f64) -> Result<World, String> {
-    mariner_with("", orders, duration_s)
-}
-
-/// [`mariner`] with the vessel's own helmsman `helm` (a `[vessel.helm]` table, or nothing).
-fn mariner_with(helm: &str, orders: &str, duration_s: f64) -> Result<World, String> {
+/// heading north, with the helmsman `helm` (a `[vessel.helm]` table, or nothing) and `orders`
+/// (TOML array-of-tables lines): its world, ready to step, or the error.
+fn world(helm: &str, orders: &str, duration_s: f64) -> Result<World, String> {
     let text = format!(
         r#"
 [scenario]
@@ -41,9 +37,18 @@ heading_deg = 0.0
     );
     let s = Scenario::parse(&text, "script.toml", &dir()).map_err(|e| e.to_string())?;
     let p = s.prepare_vessels().map_err(|e| e.to_string())?;
-    let mut w = p.into_iter().next().unwrap().world;
-    let steps = (duration_s / 0.1).round() as usize;
-    for _ in 0..steps {
+    Ok(p.into_iter().next().unwrap().world)
+}
+
+/// [`world`] with no helmsman, run for `duration_s`.
+fn mariner(orders: &str, duration_s: f64) -> Result<World, String> {
+    mariner_with("", orders, duration_s)
+}
+
+/// [`world`] run for `duration_s`.
+fn mariner_with(helm: &str, orders: &str, duration_s: f64) -> Result<World, String> {
+    let mut w = world(helm, orders, duration_s)?;
+    for _ in 0..(duration_s / 0.1).round() as usize {
         w.step().unwrap();
     }
     Ok(w)
@@ -58,31 +63,7 @@ fn track(orders: &str, duration_s: f64) -> Vec<[f64; 5]> {
 }
 
 fn track_with(helm: &str, orders: &str, duration_s: f64) -> Vec<[f64; 5]> {
-    let text = format!(
-        r#"
-[scenario]
-name = "script"
-dt_s = 0.1
-duration_s = {duration_s}
-[water]
-depth_m = 1000.0
-[[vessel]]
-name = "m"
-ship = "mariner"
-u_m_s = 7.7
-heading_deg = 0.0
-{orders}
-{helm}
-"#
-    );
-    let s = Scenario::parse(&text, "script.toml", &dir()).unwrap();
-    let mut w = s
-        .prepare_vessels()
-        .unwrap()
-        .into_iter()
-        .next()
-        .unwrap()
-        .world;
+    let mut w = world(helm, orders, duration_s).unwrap();
     let mut out = Vec::new();
     for _ in 0..(duration_s / 0.1).round() as usize {
         w.step().unwrap();
