@@ -420,3 +420,42 @@ fn a_ship_due_inside_a_taken_alternating_reach_waits_to_enter() {
             .all(|d| d.part.name() != "waiting")
     );
 }
+
+#[test]
+fn waiting_going_on_and_scripted_orders_are_events_of_the_run_log() {
+    use narrows::record::mcap::inspect::inspect;
+    use narrows::scenario::traffic_run::RunLog;
+    let dir_out = tempfile::tempdir().unwrap();
+    let path = dir_out.path().join("passing-place.mcap");
+    let text = std::fs::read_to_string(dir().join("passing-place.toml"))
+        .unwrap()
+        .replacen(
+            "fleet = [\"westbound\"]",
+            "fleet = [\"westbound\"]\norders = [{ at_s = 1.0, speed_kn = 6.0 }]",
+            1,
+        );
+    let s = Scenario::parse(&text, "passing-place.toml", &dir()).unwrap();
+    let log = RunLog {
+        path: path.clone(),
+        hz: 2.0,
+    };
+    s.run_traffic_logged(Some(&log), &std::sync::atomic::AtomicBool::new(false))
+        .unwrap();
+    let i = inspect(&std::fs::read(&path).unwrap());
+    let texts: Vec<_> = i
+        .first_events
+        .iter()
+        .filter(|(_, t)| t.starts_with("decision:"))
+        .map(|(_, t)| t.as_str())
+        .collect();
+    for head in [
+        "decision: westbound-0 order (scripted order) with none: order 1: speed 6.0 kn",
+        "decision: eastbound-1 waiting (meeting rule: alternating reach) with westbound-0: leg reach taken",
+        "decision: eastbound-1 proceeding (meeting rule: alternating reach) with none: leg reach clear",
+    ] {
+        assert!(
+            texts.iter().any(|t| t.starts_with(head)),
+            "{head} in {texts:?}"
+        );
+    }
+}

@@ -13,7 +13,7 @@ use serde_json::{Value, json};
 use super::Scenario;
 use crate::error::Error;
 use crate::record::mcap::{RecordOptions, RecordStats, Recorder};
-use crate::traffic::Traffic;
+use crate::traffic::{Traffic, Transit};
 use crate::units::{ms_to_kn, rps_to_rpm};
 use crate::water::Waterway;
 use crate::world::EventKind;
@@ -209,7 +209,7 @@ pub fn transits_csv(t: &Traffic) -> String {
         "vessel,id,ship,from,to,status,due_s,entered_s,arrived_s,wait_s,transit_s,ideal_s,route_m,min_ukc_m,max_squat_m,max_cross_track_m,max_rudder_deg\n",
     );
     for r in &t.transits {
-        let wait = r.entered_s.map(|e| e - r.due_s);
+        let wait = r.wait_s();
         let transit = r.entered_s.zip(r.arrived_s).map(|(e, a)| a - e);
         let _ = writeln!(
             s,
@@ -288,11 +288,7 @@ pub fn summary(run: &TrafficRun) -> Value {
             json!(x.iter().sum::<f64>() / x.len() as f64)
         }
     };
-    let waits: Vec<f64> = t
-        .transits
-        .iter()
-        .filter_map(|r| r.entered_s.map(|e| e - r.due_s))
-        .collect();
+    let waits: Vec<f64> = t.transits.iter().filter_map(Transit::wait_s).collect();
     json!({
         "simulated_s": t.world.time,
         "steps": run.steps,

@@ -82,6 +82,12 @@ pub struct Transit {
 }
 
 impl Transit {
+    /// How long it waited to enter, s: from when it was due to the step it entered at (which
+    /// may start a hair before the due time, within the step's rounding: never below zero).
+    pub fn wait_s(&self) -> Option<f64> {
+        self.entered_s.map(|e| (e - self.due_s).max(0.0))
+    }
+
     /// arrived, stranded, under_way or waiting.
     pub fn status(&self) -> &'static str {
         match (self.entered_s, self.arrived_s, self.stranded) {
