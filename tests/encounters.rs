@@ -327,7 +327,7 @@ fn the_sum_of_beams_limit_makes_two_ships_too_wide_to_meet_wait_and_lets_narrowe
 fn in_a_crowd_the_speed_is_held_down_and_not_otherwise() {
     // A convoy of three thesis ships from the south of the two-way channel, each two
     // minutes after the one before (about 500 m apart), and one from the north: where the
-    // southbound ship meets the convoy, the convoy's middle ship has three ships within 6 L
+    // southbound ship meets the convoy, the convoy's middle ship has three ships within 5 L
     // and slows for the crowd, toward 0.75 of its 8 kn, for as long as it lasts. With
     // crowd_vessels = 0 it keeps 8 kn.
     let convoy = |t: String| {
@@ -344,7 +344,7 @@ fn in_a_crowd_the_speed_is_held_down_and_not_otherwise() {
             .fold(f64::INFINITY, f64::min)
     };
     let crowd = run("head-on.toml", |t| {
-        convoy(t) + "\n[traffic.helm.avoidance]\ncrowd_range_l = 6.0\n"
+        convoy(t) + "\n[traffic.helm.avoidance]\ncrowd_range_l = 5.0\n"
     });
     crowd.safe();
     let middle = crowd
@@ -372,7 +372,7 @@ fn in_a_crowd_the_speed_is_held_down_and_not_otherwise() {
         slowest(&crowd, &middle)
     );
     let free = run("head-on.toml", |t| {
-        convoy(t) + "\n[traffic.helm.avoidance]\ncrowd_range_l = 6.0\ncrowd_vessels = 0\n"
+        convoy(t) + "\n[traffic.helm.avoidance]\ncrowd_range_l = 5.0\ncrowd_vessels = 0\n"
     });
     assert!(!free.behaviours[&middle].contains(&Behaviour::SafeSpeed));
     assert!(

@@ -187,6 +187,28 @@ fn bad_traffic_input_names_the_field() {
             ),
             "traffic.fleet[1].avoidance.horizon_s",
         ),
+        (
+            hour.replace(
+                "[output]",
+                "[traffic.helm.avoidance]\ncrowd_range_l = 6.0\n\n[output]",
+            ),
+            "traffic.helm.avoidance.crowd_range_l",
+        ),
+        (
+            hour.replace(
+                "[output]",
+                "[traffic.helm.avoidance]\ncrowd_speed = -0.5\n\n[output]",
+            ),
+            "traffic.helm.avoidance.crowd_speed",
+        ),
+        // A stream's scripted orders.
+        (
+            hour.replace(
+                "fleet = [\"thesis\"]",
+                "fleet = [\"thesis\"]\norders = [{ at_s = 10.0 }]",
+            ),
+            "traffic.arrivals[1].orders[0]",
+        ),
     ];
     for (text, field) in cases {
         let e = input_error(&text);

@@ -74,7 +74,9 @@ pub struct AvoidanceSpec {
     /// more within [`AvoidanceSpec::crowd_range_l`], the speed is held to
     /// [`AvoidanceSpec::crowd_speed`] of the service speed. 0 turns it off.
     pub crowd_vessels: u32,
-    /// The range the crowd is counted in, own lengths, midship to midship.
+    /// The range the crowd is counted in, own lengths, midship to midship: at most 5 (the
+    /// broad phase's candidates, whose boxes reach 2 L round each hull, hold every ship of
+    /// the same length that near).
     pub crowd_range_l: f64,
     /// The speed in a crowd, a fraction of the service speed.
     pub crowd_speed: f64,

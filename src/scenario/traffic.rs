@@ -33,7 +33,7 @@
 //! clear_s = 30.0                   # the move is held this long after the CPA
 //! safe_ukc_t = 0.1                 # safe speed: net UKC kept below Barrass's squat, draughts (0: off)
 //! crowd_vessels = 3                # safe speed in a crowd: this many ships or more near (0: off)
-//! crowd_range_l = 4.0              # ... within this, own lengths, midship to midship
+//! crowd_range_l = 4.0              # ... within this, own lengths, midship to midship (at most 5)
 //! crowd_speed = 0.75               # ... hold this share of the service speed
 //!
 //! [[traffic.fleet]]
@@ -101,7 +101,6 @@ fn check_avoidance(c: &Checker, field: &str, a: &AvoidanceSpec) -> Result<(), In
         ("passing_distance_b", a.passing_distance_b),
         ("horizon_s", a.horizon_s),
         ("offset_rate_m_s", a.offset_rate_m_s),
-        ("crowd_range_l", a.crowd_range_l),
     ] {
         c.positive(&format!("{field}.{k}"), v)?;
     }
@@ -119,6 +118,10 @@ fn check_avoidance(c: &Checker, field: &str, a: &AvoidanceSpec) -> Result<(), In
     ] {
         c.within(&format!("{field}.{k}"), v, 0.0, 1.0)?;
     }
+    // The pairs stage counts the crowd among the broad phase's candidates, whose boxes reach
+    // INTERACTION_RANGE_L (2 L) round each hull: every ship within 5 L of the same length is
+    // one.
+    c.within(&format!("{field}.crowd_range_l"), a.crowd_range_l, 0.0, 5.0)?;
     Ok(())
 }
 
