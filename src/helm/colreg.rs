@@ -347,16 +347,70 @@ impl Avoider {
         if now_s >= self.hold_until_s {
             self.target_m = 0.0;
         }
-        // Never beyond the room on the side moved to.
+        // Never beyond the room on the side moved to, and back from it where the room has
+        // shrunk (a narrower leg ahead, or the ship carried past its move): the move is given
+        // back to what leaves the clearance, though not beyond the lane.
         let target = self
             .target_m
-            .min(self.offset_m.max(0.0) + room(Side::Starboard).max(0.0))
-            .max(self.offset_m.min(0.0) - room(Side::Port).max(0.0));
+            .min((self.offset_m.max(0.0) + room(Side::Starboard)).max(0.0))
+            .max((self.offset_m.min(0.0) - room(Side::Port)).min(0.0));
         let step = a.offset_rate_m_s * dt;
         self.offset_m += (target - self.offset_m).clamp(-step, step);
         Orders {
             offset_m: self.offset_m,
             speed_cap_m_s: (now_s < self.slow_until_s).then_some(a.give_way_speed * service_m_s),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::interaction::squat::Section;
+    use crate::water::BankSeen;
+
+    fn water(starboard_toe_m: f64) -> Local {
+        Local {
+            depth_m: 12.0,
+            section: Section::Open,
+            banks: [
+                Some(BankSeen {
+                    side: Side::Port,
+                    distance_to_toe_m: 200.0,
+                    slope: 3.0,
+                }),
+                Some(BankSeen {
+                    side: Side::Starboard,
+                    distance_to_toe_m: starboard_toe_m,
+                    slope: 3.0,
+                }),
+            ],
+            offset_m: 0.0,
+            navigable: true,
+            corridor: None,
+        }
+    }
+
+    #[test]
+    fn a_move_is_given_back_where_the_room_to_the_bank_shrinks_but_not_past_the_lane() {
+        let a = Avoidance::new(&AvoidanceSpec::default(), 120.0, 26.0, 8.7).unwrap();
+        let mut av = Avoider {
+            offset_m: 40.0,
+            target_m: 40.0,
+            hold_until_s: 1e9,
+            ..Avoider::default()
+        };
+        let mut d = Vec::new();
+        // 30 m from the toe, the room is 30 - 13 - 13 = 4 m: the move holds.
+        let o = av.orders(&a, None, &water(30.0), 26.0, 5.0, 0.0, 1.0, &mut d);
+        assert_eq!(o.offset_m, 40.0);
+        // 16 m from the toe it lacks 10 m: given back toward 30 m at the offset rate
+        // (1.5 m/s). In its lane with no room, it stays in its lane.
+        let o = av.orders(&a, None, &water(16.0), 26.0, 5.0, 1.0, 1.0, &mut d);
+        assert!((o.offset_m - 38.5).abs() < 1e-12, "{o:?}");
+        let mut lane = Avoider::default();
+        let o = lane.orders(&a, None, &water(10.0), 26.0, 5.0, 0.0, 1.0, &mut d);
+        assert_eq!(o.offset_m, 0.0);
+        assert!(d.is_empty());
     }
 }
