@@ -193,12 +193,7 @@ fn each_decision_is_an_event_of_the_run_log_with_its_rule_reason_and_counterpart
     rec.finish().unwrap();
     let i = inspect(&std::fs::read(&path).unwrap());
     assert_eq!(i.events.get("narrows.decision"), Some(&2), "{:?}", i.events);
-    let texts: Vec<_> = i
-        .first_events
-        .iter()
-        .filter(|(_, t)| t.starts_with("decision:"))
-        .map(|(_, t)| t.as_str())
-        .collect();
+    let texts = i.event_texts("decision:");
     for (own, other) in [("v0", "v1"), ("v1", "v0")] {
         let head = format!("decision: {own} head_on (rule 14) with {other}: head_on: CPA");
         assert!(

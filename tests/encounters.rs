@@ -442,12 +442,7 @@ fn waiting_going_on_and_scripted_orders_are_events_of_the_run_log() {
     s.run_traffic_logged(Some(&log), &std::sync::atomic::AtomicBool::new(false))
         .unwrap();
     let i = inspect(&std::fs::read(&path).unwrap());
-    let texts: Vec<_> = i
-        .first_events
-        .iter()
-        .filter(|(_, t)| t.starts_with("decision:"))
-        .map(|(_, t)| t.as_str())
-        .collect();
+    let texts = i.event_texts("decision:");
     for head in [
         "decision: westbound-0 order (scripted order) with none: order 1: speed 6.0 kn",
         "decision: eastbound-1 waiting (meeting rule: alternating reach) with westbound-0: leg reach taken",

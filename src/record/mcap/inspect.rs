@@ -37,6 +37,17 @@ pub struct Inspection {
     pub cut: Option<String>,
 }
 
+impl Inspection {
+    /// The texts of the first events that start with `prefix` (`"decision:"`, ...).
+    pub fn event_texts(&self, prefix: &str) -> Vec<&str> {
+        self.first_events
+            .iter()
+            .map(|(_, t)| t.as_str())
+            .filter(|t| t.starts_with(prefix))
+            .collect()
+    }
+}
+
 /// How many events `first_events` keeps.
 pub const FIRST_EVENTS: usize = 20;
 
