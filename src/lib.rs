@@ -14,6 +14,7 @@ pub mod manoeuvre;
 pub mod record;
 pub mod scenario;
 pub mod ship;
+pub mod study;
 pub mod traffic;
 pub mod units;
 pub mod validity;

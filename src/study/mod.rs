@@ -1,0 +1,4 @@
+//! Studies over many runs (issues 8 and 9; studies.md sections 1, 3 and 4): the statistics
+//! their summaries report ([`stats`]).
+
+pub mod stats;
