@@ -1,4 +1,6 @@
 //! Studies over many runs (issues 8 and 9; studies.md sections 1, 3 and 4): the statistics
-//! their summaries report ([`stats`]).
+//! their summaries report ([`stats`]), and the sampled parameters of a Monte Carlo study
+//! ([`sampling`]).
 
+pub mod sampling;
 pub mod stats;
