@@ -1,5 +1,5 @@
-//! A helmsman who follows a route: line-of-sight guidance along the route's lane ([`los`]),
-//! the PD heading keeper of thesis section 4.2.2 ([`pd`]) on the guidance's course, and PI
+//! A helmsman who follows a route: line-of-sight guidance along the route's lane ([`los`](super::los)),
+//! the PD heading keeper of thesis section 4.2.2 ([`pd`](super::pd)) on the guidance's course, and PI
 //! speed control through the revolutions ([`speed`]) to the route's speed limits.
 //!
 //! Choice: the desired speed is the vessel's service speed, held to the speed limit of the
@@ -13,6 +13,11 @@
 //! u_ahead + (gap - g_min) / T, with g_min = [`RouteHelmSpec::follow_gap_l`] ship lengths
 //! (2.5 L by default) and T = [`RouteHelmSpec::follow_time_s`] (120 s), never below zero: it
 //! closes a larger gap slowly and opens a smaller one.
+//!
+//! Over these, in this order, each only lowering the desired speed: collision avoidance's
+//! move and give-way speed ([`super::colreg`]), the stop before a reach it may not enter yet
+//! ([`super::reach`]), and the safe speed for the traffic's density and for the depth. The
+//! speed loop brakes ([`SpeedPi::order_braking`]) only to stop or to keep distance.
 
 use std::sync::Arc;
 
