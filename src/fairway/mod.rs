@@ -72,13 +72,6 @@ pub enum Traffic {
     Alternating,
 }
 
-impl Traffic {
-    /// Whether two ships may meet in a leg with this rule.
-    pub fn meeting_allowed(self) -> bool {
-        self != Traffic::Alternating
-    }
-}
-
 #[derive(Debug, Clone, PartialEq)]
 pub struct Node {
     pub id: String,
@@ -112,14 +105,13 @@ pub struct Leg {
 }
 
 impl Leg {
-    /// Whether ships of beams `a` and `b` (m) may meet in this leg.
-    pub fn may_meet(&self, a: f64, b: f64) -> bool {
-        self.traffic.meeting_allowed() && self.max_beam_sum_m.is_none_or(|m| a + b <= m)
-    }
-
-    /// Whether the leg has a meeting rule that can make a ship wait.
-    pub fn controlled(&self) -> bool {
-        !self.traffic.meeting_allowed() || self.max_beam_sum_m.is_some()
+    /// The leg's meeting rule, if it has one that can make a ship wait: the largest sum of
+    /// two meeting ships' beams, m (0 on an alternating leg: no two ships meet).
+    pub fn meeting_limit_m(&self) -> Option<f64> {
+        match self.traffic {
+            Traffic::Alternating => Some(0.0),
+            _ => self.max_beam_sum_m,
+        }
     }
 
     /// Length of the centreline, m.

@@ -43,16 +43,29 @@ pub struct Span {
     pub start_m: f64,
     pub end_m: f64,
     /// Two ships meet in it only if their beams add up to this or less, m (0: alternating,
-    /// never).
+    /// never: [`crate::fairway::Leg::meeting_limit_m`]).
     pub meet_beam_sum_m: f64,
-    /// The rule, for the decisions.
-    pub rule: &'static str,
+}
+
+/// Whether ships of beams `a` and `b` (m) may meet in a reach whose sum-of-beams limit is
+/// `limit_m`.
+pub fn beams_meet(a: f64, b: f64, limit_m: f64) -> bool {
+    a + b <= limit_m
 }
 
 impl Span {
     /// Whether ships of beams `a` and `b` may meet in it.
     pub fn may_meet(&self, a: f64, b: f64) -> bool {
-        a + b <= self.meet_beam_sum_m
+        beams_meet(a, b, self.meet_beam_sum_m)
+    }
+
+    /// The rule, for the decisions.
+    pub fn rule(&self) -> &'static str {
+        if self.meet_beam_sum_m > 0.0 {
+            "meeting rule: sum of beams"
+        } else {
+            "meeting rule: alternating reach"
+        }
     }
 }
 
@@ -142,7 +155,7 @@ impl ReachKeeper {
                 decisions.push(Decision {
                     time_s: now_s,
                     part: Part::Proceeding,
-                    rule: span.rule,
+                    rule: span.rule(),
                     counterpart: None,
                     reason: format!("leg {} clear", span.leg_id),
                 });
@@ -158,7 +171,7 @@ impl ReachKeeper {
             decisions.push(Decision {
                 time_s: now_s,
                 part: Part::Waiting,
-                rule: span.rule,
+                rule: span.rule(),
                 counterpart: c.holder,
                 reason: format!(
                     "leg {} taken by a ship coming the other way; stopping {:.0} m before it",

@@ -159,12 +159,13 @@ impl OrderSpec {
                 ))
             }
         };
-        let triggers = [
+        let given = |set: &[bool]| set.iter().filter(|g| **g).count();
+        if given(&[
             self.at_s.is_some(),
             self.after_s.is_some(),
             self.at.is_some(),
-        ];
-        if triggers.iter().filter(|t| **t).count() != 1 {
+        ]) != 1
+        {
             return bad(
                 "",
                 "an order needs exactly one trigger".into(),
@@ -198,7 +199,7 @@ impl OrderSpec {
                 within_m: p.within_m,
             }
         };
-        let actions = [
+        if given(&[
             self.rudder_deg.is_some(),
             self.heading_deg.is_some(),
             self.course_deg.is_some(),
@@ -207,8 +208,8 @@ impl OrderSpec {
             self.speed_kn.is_some(),
             self.follow_route.is_some(),
             self.avoidance.is_some(),
-        ];
-        if actions.iter().filter(|a| **a).count() != 1 {
+        ]) != 1
+        {
             return bad(
                 "",
                 "an order does exactly one thing".into(),

@@ -9,15 +9,15 @@
 //!
 //! Choices: Kp = n0 / U0 (the feedforward's own slope: 1 m/s of error adds the revolutions of
 //! 1 m/s; [`BRAKING_GAIN`] times that for an excess of speed when stopping or keeping
-//! distance) and
-//! Ti = 60 s, slower than the ship's surge response so the loop does not overshoot;
-//! the integral is frozen while the order is at a limit, and while the speed is more than
-//! [`INTEGRATE_WITHIN_M_S`] off the desired speed, its term is bounded by that speed, and it
-//! is let go when the desired speed is zero (conditional integration, integrator separation
-//! and a bound, anti-windup measures: a ship that stops for another and then gathers way
-//! again spends minutes metres per second short of its speed, and an integral of all of it
-//! would carry it knots past its desired speed, into the ship it stopped for). The order may go astern (down to -n_max) when the vessel is much faster than
-//! desired, as a helmsman stopping behind a stopped ship would.
+//! distance) and Ti = 60 s, slower than the ship's surge response so the loop does not
+//! overshoot. The integral is frozen while the order is at a limit and while the speed is
+//! more than [`INTEGRATE_WITHIN_M_S`] off the desired speed, its term is bounded by that
+//! speed, and it is let go when the desired speed is zero (conditional integration,
+//! integrator separation and a bound, anti-windup measures: a ship that stops for another
+//! and then gathers way again spends minutes metres per second short of its speed, and an
+//! integral of all of it would carry it knots past its desired speed, into the ship it
+//! stopped for). The order may go astern (down to -n_max) when the vessel is much faster
+//! than desired, as a helmsman stopping behind a stopped ship would.
 
 /// A PI speed controller, in revolutions per second and m/s.
 #[derive(Debug, Clone, Copy, PartialEq)]

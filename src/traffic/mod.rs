@@ -155,9 +155,9 @@ pub fn route_track(f: &crate::fairway::Fairway, r: &route::Route) -> Track {
     let mut spans: Vec<Span> = Vec::new();
     for (k, &l) in legs.iter().enumerate() {
         let leg = &f.legs[l];
-        if !leg.controlled() {
+        let Some(meet_beam_sum_m) = leg.meeting_limit_m() else {
             continue;
-        }
+        };
         let (start, end) = (
             track.segment_start_m(k),
             track.segment_start_m(k) + track.segment_length_m(k),
@@ -170,16 +170,7 @@ pub fn route_track(f: &crate::fairway::Fairway, r: &route::Route) -> Track {
                 forward: r.legs.iter().find(|x| x.leg == l).is_none_or(|x| x.forward),
                 start_m: start,
                 end_m: end,
-                meet_beam_sum_m: if leg.traffic.meeting_allowed() {
-                    leg.max_beam_sum_m.unwrap_or(f64::INFINITY)
-                } else {
-                    0.0
-                },
-                rule: if leg.traffic.meeting_allowed() {
-                    "meeting rule: sum of beams"
-                } else {
-                    "meeting rule: alternating reach"
-                },
+                meet_beam_sum_m,
             }),
         }
     }

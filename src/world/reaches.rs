@@ -11,6 +11,7 @@
 //! pass over the helmsmen.
 
 use super::World;
+use crate::helm::reach::beams_meet;
 
 /// One claim, as the stage sorts it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -70,8 +71,7 @@ impl World {
                     entries[start..k]
                         .iter()
                         .find(|o| {
-                            o.forward != e.forward
-                                && o.beam + e.beam > e.meet_beam_sum_m.min(o.meet_beam_sum_m)
+                            o.forward != e.forward && !beams_meet(o.beam, e.beam, e.meet_beam_sum_m)
                         })
                         .map(|o| o.id)
                 };
