@@ -56,6 +56,12 @@ enum Command {
     Interaction(cmd::models::InteractionCmd),
     /// Validate a fairway file; list its legs and nodes, draw it, find a route.
     Fairway(cmd::fairway::FairwayArgs),
+    /// Run a Monte Carlo encounter study (whole, or one shard of it).
+    Montecarlo(cmd::montecarlo::MonteCarloArgs),
+    /// Merge a study's shards into runs.parquet and runs.csv.
+    Merge(cmd::montecarlo::MergeArgs),
+    /// Summarise a merged study: probabilities, quantiles, figures, the worst runs' logs.
+    Summarise(cmd::montecarlo::SummariseArgs),
     /// Measure the world's speed on this machine.
     #[command(subcommand)]
     Bench(cmd::bench::BenchCmd),
@@ -155,6 +161,9 @@ fn run(cli: Cli) -> anyhow::Result<()> {
         }
         Command::Interaction(cmd::models::InteractionCmd::Bank(a)) => cmd::models::bank_cmd(a),
         Command::Bench(b) => cmd::bench::bench_cmd(b),
+        Command::Montecarlo(a) => cmd::montecarlo::montecarlo_cmd(a),
+        Command::Merge(a) => cmd::montecarlo::merge_cmd(a),
+        Command::Summarise(a) => cmd::montecarlo::summarise_cmd(a),
     }
 }
 

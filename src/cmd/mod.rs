@@ -4,4 +4,5 @@ pub mod bench;
 pub mod fairway;
 pub mod inspect;
 pub mod models;
+pub mod montecarlo;
 pub mod run;

@@ -131,7 +131,7 @@ pub struct ManoeuvreSpec {
 }
 
 /// Names become file names: letters, digits, '-', '_' and '.', not starting with '.'.
-fn check_name(source: &str, field: &str, name: &str) -> Result<(), InputError> {
+pub(crate) fn check_name(source: &str, field: &str, name: &str) -> Result<(), InputError> {
     let ok = !name.is_empty()
         && !name.starts_with('.')
         && name
@@ -266,25 +266,7 @@ impl Scenario {
     /// Load a ship by bundled name or by a path relative to the scenario file; an unknown
     /// name is reported against the scenario's `field`.
     pub fn load_ship(&self, name: &str, field: &str) -> Result<Arc<Ship>, InputError> {
-        let ship_ref = if library::bundled_text(name).is_some() {
-            name.to_string()
-        } else {
-            self.base_dir.join(name).display().to_string()
-        };
-        library::load(&ship_ref).map_err(|e| {
-            // A name that is neither bundled nor a file is the scenario's error; a bad ship file
-            // keeps its own file and field.
-            if e.source == ship_ref && e.field.is_empty() {
-                InputError::new(
-                    &self.source,
-                    field,
-                    format!("'{name}' {}", e.problem.trim_start_matches("is ")),
-                    "give a bundled name (`narrows ships` lists them) or a ship file path relative to the scenario",
-                )
-            } else {
-                e
-            }
-        })
+        load_ship(&self.base_dir, &self.source, name, field)
     }
 
     /// The fairway of `[water] fairway`, if one is given, with its geometry.
@@ -373,4 +355,33 @@ impl Scenario {
         }
         Ok(out)
     }
+}
+
+/// Load a ship by bundled name or by a path relative to `base_dir` (the directory of the file
+/// `source` that names it); an unknown name is reported against that file's `field`.
+pub fn load_ship(
+    base_dir: &Path,
+    source: &str,
+    name: &str,
+    field: &str,
+) -> Result<Arc<Ship>, InputError> {
+    let ship_ref = if library::bundled_text(name).is_some() {
+        name.to_string()
+    } else {
+        base_dir.join(name).display().to_string()
+    };
+    library::load(&ship_ref).map_err(|e| {
+        // A name that is neither bundled nor a file is the naming file's error; a bad ship
+        // file keeps its own file and field.
+        if e.source == ship_ref && e.field.is_empty() {
+            InputError::new(
+                source,
+                field,
+                format!("'{name}' {}", e.problem.trim_start_matches("is ")),
+                "give a bundled name (`narrows ships` lists them) or a ship file path relative to the file",
+            )
+        } else {
+            e
+        }
+    })
 }

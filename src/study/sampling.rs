@@ -131,6 +131,20 @@ impl Distribution {
         }
     }
 
+    /// The least and greatest value a draw can take (infinite for an untruncated normal).
+    pub fn bounds(&self) -> (f64, f64) {
+        match *self {
+            Distribution::Fixed { value } => (value, value),
+            Distribution::Uniform { min, max } | Distribution::Triangular { min, max, .. } => {
+                (min, max)
+            }
+            Distribution::Normal { min, max, .. } => (
+                min.unwrap_or(f64::NEG_INFINITY),
+                max.unwrap_or(f64::INFINITY),
+            ),
+        }
+    }
+
     /// One draw.
     pub fn sample(&self, rng: &mut ChaCha12Rng) -> f64 {
         match *self {
@@ -162,6 +176,20 @@ impl Distribution {
             }
         }
     }
+}
+
+/// An index drawn in proportion to `weights` (not all zero), from one uniform.
+pub fn pick(weights: &[f64], rng: &mut ChaCha12Rng) -> usize {
+    let total: f64 = weights.iter().sum();
+    let mut u = uniform(rng) * total;
+    for (i, w) in weights.iter().enumerate() {
+        if u < *w {
+            return i;
+        }
+        u -= w;
+    }
+    // Rounding left u at the top: the last entry with weight.
+    weights.iter().rposition(|w| *w > 0.0).unwrap_or(0)
 }
 
 /// A standard normal deviate (Box-Muller, the cosine branch; two uniforms a draw, so that

@@ -47,8 +47,17 @@ pub fn proportion(events: u64, runs: u64, z: f64) -> Option<Proportion> {
         events,
         runs,
         estimate: p,
-        low: (centre - half).max(0.0),
-        high: (centre + half).min(1.0),
+        // At k = 0 and k = n the bounds are 0 and 1 exactly (the formula's rounding aside).
+        low: if events == 0 {
+            0.0
+        } else {
+            (centre - half).max(0.0)
+        },
+        high: if events == runs {
+            1.0
+        } else {
+            (centre + half).min(1.0)
+        },
         rule_of_three: (events == 0).then(|| (3.0 / n).min(1.0)),
     })
 }

@@ -186,7 +186,7 @@ pub fn ideal_time_s(t: &Track, speed: f64) -> f64 {
 
 /// The track from `along_m` on: the point there, then the rest; turns are taken over
 /// `turn_probe_m` (see [`Track::new`]).
-fn track_from(t: &Track, along_m: f64, turn_probe_m: f64) -> Track {
+pub fn track_from(t: &Track, along_m: f64, turn_probe_m: f64) -> Track {
     let mut left = along_m;
     for k in 0..t.segments() {
         let len = t.segment_length_m(k);

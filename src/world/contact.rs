@@ -33,23 +33,47 @@ pub fn outline(lpp: f64, beam: f64) -> ConvexPolygon {
 pub fn touching(a: &Hull, b: &Hull) -> bool {
     // The bounding circles first: most candidate pairs are far apart.
     let (dx, dy) = (b.x - a.x, b.y - a.y);
-    let half_diagonal = |h: &Hull| 0.5 * (h.lpp * h.lpp + h.beam * h.beam).sqrt();
     let reach = half_diagonal(a) + half_diagonal(b);
     if dx * dx + dy * dy > reach * reach {
         return false;
     }
-    let pose = |h: &Hull| {
-        Pose::from_parts(
-            Vector::new(h.x, h.y),
-            Rot2::from_cos_sin_unchecked(h.cos_psi, h.sin_psi),
-        )
-    };
     let (pa, pb) = (pose(a), pose(b));
     with_outline(a, |oa| {
         with_outline(b, |ob| {
             query::intersection_test(&pa, oa, &pb, ob).is_ok_and(|r| r.intersecting)
         })
     })
+}
+
+/// The least distance between the outlines of two hulls, m: 0 where they touch.
+pub fn distance(a: &Hull, b: &Hull) -> f64 {
+    let (pa, pb) = (pose(a), pose(b));
+    with_outline(a, |oa| {
+        with_outline(b, |ob| {
+            // GJK on two convex polygons does not fail; were it to, the midships' distance
+            // less both half diagonals is a lower bound that keeps the minimum honest.
+            query::distance(&pa, oa, &pb, ob).map_or_else(
+                |_| {
+                    let d = ((b.x - a.x).powi(2) + (b.y - a.y).powi(2)).sqrt();
+                    (d - half_diagonal(a) - half_diagonal(b)).max(0.0)
+                },
+                |s| s.distance,
+            )
+        })
+    })
+}
+
+/// Half a hull's diagonal, m: the radius of its bounding circle about midships.
+pub fn half_diagonal(h: &Hull) -> f64 {
+    0.5 * (h.lpp * h.lpp + h.beam * h.beam).sqrt()
+}
+
+/// A hull's pose in parry2d's plane.
+fn pose(h: &Hull) -> Pose {
+    Pose::from_parts(
+        Vector::new(h.x, h.y),
+        Rot2::from_cos_sin_unchecked(h.cos_psi, h.sin_psi),
+    )
 }
 
 /// Outlines by (length, beam) bits.

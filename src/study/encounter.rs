@@ -1,0 +1,611 @@
+//! One run of a Monte Carlo encounter study: its draws, its two-ship world, and what came of
+//! it (studies.md sections 3 and 4).
+//!
+//! A run's parameters are drawn from its own stream ([`super::sampling::run_rng`]), always in
+//! this order, so that a run depends on the master seed and its id alone: the ship pair, the
+//! helmsman pair, speed A, speed B, offset A, offset B, gap, H/T, crossing angle. The world is
+//! then built as [`super::file`] says, and stepped for the study's duration, or until both
+//! ships are stopped (by a contact, with each other or a bank: nothing can change after).
+//!
+//! What a run measures, each step:
+//! - the least distance between the hull outlines ([`crate::world::contact::distance`], 0 in
+//!   contact), the least distance between the midships and when it was;
+//! - per ship: the peak ship-to-ship sway force and yaw moment, the peak bank sway force and
+//!   yaw moment, the largest midship sinkage and the least under-keel clearance;
+//!
+//! and once, from the initial states: DCPA and TCPA of the straight-line prediction (the
+//! encounter as drawn, before anyone acts). The events of the run give contact, grounding,
+//! bank contact and the near miss (the other's midship inside a ship domain), and each
+//! vessel's validity tally the empirical models used outside their fitted range.
+
+use std::sync::Arc;
+
+use super::file::{Behaviour, ChannelSpec, EncounterKind, StudySource};
+use super::sampling::{pick, run_rng};
+use crate::error::InputError;
+use crate::fairway::route::{self, Cost};
+use crate::helm::route::{RouteFollower, RouteParams};
+use crate::helm::script::{Order, Scripted};
+use crate::helm::threat::{Motion, cpa};
+use crate::helm::{Helm, neutral_rudder};
+use crate::record::mcap::Recorder;
+use crate::ship::{ModelOptions, Ship, Vessel, Water};
+use crate::units::{kn_to_ms, rad};
+use crate::water::{FairwayWater, StraightChannel, Waterway};
+use crate::world::{EventKind, World, contact};
+
+/// A study, loaded and ready to run: its ships, its fairway and routes, its helmsmen's orders.
+#[derive(Debug, Clone)]
+pub struct Study {
+    pub source: StudySource,
+    /// The ship pairs, in the fleet's order.
+    pub pairs: Vec<[Arc<Ship>; 2]>,
+    fleet_weights: Vec<f64>,
+    helm_weights: Vec<f64>,
+    /// Each helmsman pair's scripted orders (empty unless scripted).
+    orders: Vec<[Arc<[Order]>; 2]>,
+    fairway: Option<FairwayRoutes>,
+}
+
+/// A fairway channel: its water, and A's route's lane forward and backward.
+#[derive(Debug, Clone)]
+struct FairwayRoutes {
+    water: Arc<FairwayWater>,
+    forward: crate::helm::los::Track,
+    backward: crate::helm::los::Track,
+}
+
+/// A run's drawn parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Draw {
+    pub run: u64,
+    /// Index into the fleet's pairs and the helmsman pairs.
+    pub pair: usize,
+    pub helm: usize,
+    pub speed_kn: [f64; 2],
+    pub offset_m: [f64; 2],
+    pub gap_m: f64,
+    /// H/T over ship A's draught (NaN on a fairway) and the depth it makes, m (NaN there too).
+    pub h_over_t: f64,
+    pub depth_m: f64,
+    /// NaN unless crossing.
+    pub crossing_angle_deg: f64,
+}
+
+/// How a run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Status {
+    /// The full duration, or until both ships were stopped.
+    Completed,
+    /// A vessel's state went non-finite or out of bounds ([`crate::error::Divergence`]).
+    Diverged,
+    /// The draw could not be set up (a ship off the channel, a speed it cannot make).
+    Unplaceable,
+}
+
+impl Status {
+    pub fn name(self) -> &'static str {
+        match self {
+            Status::Completed => "completed",
+            Status::Diverged => "diverged",
+            Status::Unplaceable => "unplaceable",
+        }
+    }
+}
+
+/// What came of a run. Per-ship values are [A, B].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Outcome {
+    pub status: Status,
+    /// Why a run did not complete (empty if it did).
+    pub failure: String,
+    pub simulated_s: f64,
+    pub contact: bool,
+    /// When the hulls first touched, s (NaN: never).
+    pub contact_s: f64,
+    pub grounding: [bool; 2],
+    pub bank_contact: [bool; 2],
+    pub near_miss: bool,
+    pub min_separation_m: f64,
+    pub min_distance_m: f64,
+    pub time_of_min_s: f64,
+    pub dcpa_m: f64,
+    pub tcpa_s: f64,
+    pub peak_sway_n: [f64; 2],
+    pub peak_yaw_nm: [f64; 2],
+    pub peak_bank_sway_n: [f64; 2],
+    pub peak_bank_yaw_nm: [f64; 2],
+    pub max_sinkage_m: [f64; 2],
+    pub min_ukc_m: [f64; 2],
+    /// Steps with some model outside its box, and the models (`;`-separated).
+    pub validity_steps: [u64; 2],
+    pub validity: [String; 2],
+}
+
+impl Outcome {
+    fn failed(status: Status, failure: String) -> Outcome {
+        Outcome {
+            status,
+            failure,
+            simulated_s: 0.0,
+            contact: false,
+            contact_s: f64::NAN,
+            grounding: [false; 2],
+            bank_contact: [false; 2],
+            near_miss: false,
+            min_separation_m: f64::NAN,
+            min_distance_m: f64::NAN,
+            time_of_min_s: f64::NAN,
+            dcpa_m: f64::NAN,
+            tcpa_s: f64::NAN,
+            peak_sway_n: [f64::NAN; 2],
+            peak_yaw_nm: [f64::NAN; 2],
+            peak_bank_sway_n: [f64::NAN; 2],
+            peak_bank_yaw_nm: [f64::NAN; 2],
+            max_sinkage_m: [f64::NAN; 2],
+            min_ukc_m: [f64::NAN; 2],
+            validity_steps: [0; 2],
+            validity: [String::new(), String::new()],
+        }
+    }
+}
+
+impl Study {
+    /// Load the study's ships (an unknown one is named by its fleet field), fairway and routes,
+    /// and its helmsmen's orders.
+    pub fn new(source: StudySource) -> Result<Study, InputError> {
+        let f = &source.file;
+        let src = source.source.as_str();
+        let mut pairs = Vec::with_capacity(f.fleet.len());
+        for (i, p) in f.fleet.iter().enumerate() {
+            let load = |name: &str, side: &str| {
+                crate::scenario::load_ship(
+                    &source.base_dir,
+                    src,
+                    name,
+                    &format!("fleet[{i}].{side}"),
+                )
+            };
+            pairs.push([load(&p.a, "a")?, load(&p.b, "b")?]);
+        }
+        let mut orders = Vec::with_capacity(f.helm.len());
+        for (i, h) in f.helm.iter().enumerate() {
+            let one = |specs, side: &str| {
+                crate::helm::script::orders(specs, true, &format!("helm[{i}].orders_{side}"))
+                    .map_err(|(field, problem, fix)| InputError::new(src, field, problem, fix))
+            };
+            orders.push([one(&h.orders_a, "a")?, one(&h.orders_b, "b")?]);
+        }
+        let fairway = match &f.channel {
+            ChannelSpec::Fairway { file, from, to } => {
+                let fw =
+                    crate::fairway::Fairway::load(&source.base_dir.join(file)).map_err(|e| {
+                        if e.field.is_empty() && e.problem.starts_with("cannot be read") {
+                            InputError::new(
+                                src,
+                                "channel.file",
+                                format!("'{file}' {}", e.problem),
+                                "give the path of a fairway file, relative to the study file",
+                            )
+                        } else {
+                            e
+                        }
+                    })?;
+                let node = |id: &str, field: &str| fw.node_or_error(id, src, field).map(|_| ());
+                node(from, "channel.from")?;
+                node(to, "channel.to")?;
+                let there = route::shortest(&fw, from, to, Cost::Distance)?;
+                let back = route::shortest(&fw, to, from, Cost::Distance)?;
+                let forward = crate::traffic::route_track(&fw, &there);
+                let backward = crate::traffic::route_track(&fw, &back);
+                Some(FairwayRoutes {
+                    water: Arc::new(FairwayWater::new(fw)),
+                    forward,
+                    backward,
+                })
+            }
+            _ => None,
+        };
+        Ok(Study {
+            fleet_weights: f.fleet.iter().map(|p| p.weight).collect(),
+            helm_weights: f.helm.iter().map(|p| p.weight).collect(),
+            pairs,
+            orders,
+            fairway,
+            source,
+        })
+    }
+
+    /// The study's settings.
+    pub fn file(&self) -> &super::file::StudyFile {
+        &self.source.file
+    }
+
+    /// The draws of run `run`.
+    pub fn draw(&self, run: u64) -> Draw {
+        let f = self.file();
+        let p = &f.sample;
+        let mut rng = run_rng(f.study.seed, run);
+        let pair = pick(&self.fleet_weights, &mut rng);
+        let helm = pick(&self.helm_weights, &mut rng);
+        let speed_kn = [p.speed_a_kn.sample(&mut rng), p.speed_b_kn.sample(&mut rng)];
+        let offset_m = [p.offset_a_m.sample(&mut rng), p.offset_b_m.sample(&mut rng)];
+        let gap_m = p.gap_m.sample(&mut rng);
+        let h_over_t = p.h_over_t.map_or(f64::NAN, |d| d.sample(&mut rng));
+        let crossing_angle_deg = match f.study.encounter {
+            EncounterKind::Crossing => p
+                .crossing_angle_deg
+                .map_or(DEFAULT_CROSSING_DEG, |d| d.sample(&mut rng)),
+            _ => f64::NAN,
+        };
+        Draw {
+            run,
+            pair,
+            helm,
+            speed_kn,
+            offset_m,
+            gap_m,
+            h_over_t,
+            depth_m: h_over_t * self.pairs[pair][0].draught,
+            crossing_angle_deg,
+        }
+    }
+
+    /// The run's world: both ships placed, sailing at their speeds, with their helmsmen.
+    /// A draw that cannot be set up gives the reason.
+    pub fn world(&self, d: &Draw) -> Result<World, String> {
+        let f = self.file();
+        let ships = &self.pairs[d.pair];
+        let waterway = match (&f.channel, &self.fairway) {
+            (_, Some(r)) => Waterway::Fairway(r.water.clone()),
+            (
+                ChannelSpec::Straight {
+                    width_m,
+                    bank_slope,
+                },
+                None,
+            ) => Waterway::Channel(StraightChannel {
+                centre_north_m: 0.0,
+                centre_east_m: 0.0,
+                heading: 0.0,
+                half_width_m: 0.5 * width_m,
+                depth_m: d.depth_m,
+                bank_slope: *bank_slope,
+            }),
+            _ => Waterway::Open { depth_m: d.depth_m },
+        };
+        let tracks = self.tracks(d, ships)?;
+        let options = ModelOptions {
+            validity: f.study.validity_policy,
+            shallow_factors: Default::default(),
+            squat: f.models.squat,
+        };
+        let helm_pair = &f.helm[d.helm];
+        let behaviours = [helm_pair.a, helm_pair.b];
+        let mut vessels = Vec::with_capacity(2);
+        let mut helms = Vec::with_capacity(2);
+        for k in 0..2 {
+            let name = ["A", "B"][k];
+            let (track, start) = &tracks[k];
+            let (v, neutral) = place(
+                name,
+                &ships[k],
+                &waterway,
+                *start,
+                kn_to_ms(d.speed_kn[k]),
+                options,
+            )?;
+            let params = Arc::new(RouteParams::new(
+                &f.helmsman,
+                ships[k].lpp,
+                ships[k].beam,
+                ships[k].draught,
+            ));
+            let mut follower = RouteFollower::new(
+                Arc::new(track.clone()),
+                params,
+                &v,
+                kn_to_ms(d.speed_kn[k]),
+                neutral,
+            );
+            follower.avoiding = behaviours[k] != Behaviour::RulesOff;
+            let helm = Helm::Route(follower);
+            helms.push(match behaviours[k] {
+                Behaviour::Scripted => Helm::Scripted(Box::new(Scripted::new(
+                    helm,
+                    self.orders[d.helm][k].clone(),
+                    0.0,
+                ))),
+                _ => helm,
+            });
+            vessels.push(v);
+        }
+        Ok(World::new(
+            vessels,
+            helms,
+            waterway,
+            f.models,
+            f.study.validity_policy,
+            f.study.dt_s,
+            f.study.integrator,
+        ))
+    }
+
+    /// Each ship's track and its start: (north, east, heading).
+    fn tracks(
+        &self,
+        d: &Draw,
+        ships: &[Arc<Ship>; 2],
+    ) -> Result<[(crate::helm::los::Track, [f64; 3]); 2], String> {
+        let f = self.file();
+        let speed = [kn_to_ms(d.speed_kn[0]), kn_to_ms(d.speed_kn[1])];
+        if let Some(r) = &self.fairway {
+            let total = r.forward.length_m();
+            let (b_track, b_along) = match f.study.encounter {
+                EncounterKind::HeadOn => (&r.backward, total - d.gap_m),
+                _ => (&r.forward, d.gap_m),
+            };
+            if d.gap_m.is_nan() || d.gap_m >= total - ships[1].lpp {
+                return Err(format!(
+                    "a gap of {:.0} m leaves B beyond the route's end ({total:.0} m long)",
+                    d.gap_m
+                ));
+            }
+            let start = |t: &crate::helm::los::Track, along: f64, offset: f64| {
+                let t = crate::traffic::track_from(t, along, 0.0);
+                let (a, b) = (t.points[0], t.points[1]);
+                let psi = (b[1] - a[1]).atan2(b[0] - a[0]);
+                let p = starboard(a, psi, offset);
+                (t, [p[0], p[1], psi])
+            };
+            return Ok([
+                start(&r.forward, 0.0, d.offset_m[0]),
+                start(b_track, b_along, d.offset_m[1]),
+            ]);
+        }
+        // Long enough for either ship to sail on at twice its speed for the whole run.
+        let reach = |k: usize| 2.0 * speed[k] * f.study.duration_s + 10.0 * ships[k].lpp;
+        let straight = |p: [f64; 2], psi: f64, len: f64| {
+            let end = [p[0] + len * psi.cos(), p[1] + len * psi.sin()];
+            (
+                crate::helm::los::Track::new(vec![p, end], vec![f64::INFINITY], 0.0),
+                [p[0], p[1], psi],
+            )
+        };
+        let a = straight([0.0, d.offset_m[0]], 0.0, reach(0));
+        let b = match f.study.encounter {
+            EncounterKind::HeadOn => {
+                straight([d.gap_m, -d.offset_m[1]], std::f64::consts::PI, reach(1))
+            }
+            EncounterKind::Overtaking => straight([d.gap_m, d.offset_m[1]], 0.0, reach(1)),
+            EncounterKind::Crossing => {
+                // Both at B's crossing point (offset_b beyond gap_m along A's lane) when A is
+                // gap_m along: B starts that time's run back along its heading.
+                let psi = -rad(d.crossing_angle_deg);
+                let t = d.gap_m / speed[0];
+                let meet = [d.gap_m + d.offset_m[1], d.offset_m[0]];
+                let back = speed[1] * t;
+                let p = [meet[0] - back * psi.cos(), meet[1] - back * psi.sin()];
+                straight(p, psi, reach(1))
+            }
+        };
+        Ok([a, b])
+    }
+
+    /// Run a draw, recording its run log on `recorder` if given.
+    pub fn run(&self, d: &Draw, mut recorder: Option<&mut Recorder>) -> Outcome {
+        let mut world = match self.world(d) {
+            Ok(w) => w,
+            Err(why) => return Outcome::failed(Status::Unplaceable, why),
+        };
+        let f = self.file();
+        let steps = (f.study.duration_s / f.study.dt_s).round() as u64;
+        let mut m = Measure::new(&world);
+        let mut status = (Status::Completed, String::new());
+        if let Some(r) = recorder.as_deref_mut()
+            && let Err(e) = r.observe(&world)
+        {
+            status = (Status::Diverged, format!("recording: {e}"));
+        }
+        for _ in 0..steps {
+            if status.0 != Status::Completed || world.stranded.iter().all(|s| *s) {
+                break;
+            }
+            if let Err(e) = world.step() {
+                status = (Status::Diverged, e.to_string());
+                break;
+            }
+            m.observe(&world);
+            if let Some(r) = recorder.as_deref_mut()
+                && let Err(e) = r.observe(&world)
+            {
+                status = (Status::Diverged, format!("recording: {e}"));
+            }
+        }
+        m.finish(&world, status)
+    }
+}
+
+/// Choice: a crossing at right angles unless the study samples the angle.
+pub const DEFAULT_CROSSING_DEG: f64 = 90.0;
+
+/// `p` moved `offset` m to starboard of heading `psi`.
+fn starboard(p: [f64; 2], psi: f64, offset: f64) -> [f64; 2] {
+    [p[0] - offset * psi.sin(), p[1] + offset * psi.cos()]
+}
+
+/// A ship at `start` (north, east, heading) sailing at `speed` m/s on the engine that holds it
+/// there, its rudder at the angle that keeps it straight; and that angle.
+fn place(
+    name: &str,
+    ship: &Arc<Ship>,
+    waterway: &Waterway,
+    start: [f64; 3],
+    speed: f64,
+    options: ModelOptions,
+) -> Result<(Vessel, f64), String> {
+    let local = waterway.sense(start[0], start[1], start[2]);
+    let deepest = ship.draught + 0.5 * ship.trim.abs();
+    if local.depth_m.is_nan() || local.depth_m <= deepest {
+        return Err(format!(
+            "{name} ({}) at ({:.0}, {:.0}) m would start in {:.2} m of water, not more than its draught of {deepest:.2} m",
+            ship.name, start[0], start[1], local.depth_m
+        ));
+    }
+    if local.side_on_bank(ship.beam, ship.draught) {
+        return Err(format!(
+            "{name} ({}) at ({:.0}, {:.0}) m would start with its side on the bank",
+            ship.name, start[0], start[1]
+        ));
+    }
+    let mut v = Vessel::new(name.to_string(), ship.clone(), local.depth_m, options);
+    v.set_water(Water {
+        depth: local.depth_m,
+        section: local.section,
+        other_ships_area_m2: 0.0,
+    });
+    v.set_reference_speed(speed.max(0.5));
+    v.state = [start[0], start[1], start[2], speed, 0.0, 0.0];
+    let n = v.self_propulsion_rps(speed).ok_or_else(|| {
+        format!(
+            "{name} ({}) cannot hold {:.2} kn in {:.2} m of water within its max rpm",
+            ship.name,
+            crate::units::ms_to_kn(speed),
+            local.depth_m
+        )
+    })?;
+    v.rps = n;
+    v.rps_order = n;
+    let neutral = neutral_rudder(&v)?;
+    v.rudder = neutral;
+    v.rudder_order = neutral;
+    Ok((v, neutral))
+}
+
+/// What a run measures as it goes.
+struct Measure {
+    min_separation_m: f64,
+    min_distance_m: f64,
+    time_of_min_s: f64,
+    dcpa_m: f64,
+    tcpa_s: f64,
+    peak_sway_n: [f64; 2],
+    peak_yaw_nm: [f64; 2],
+    peak_bank_sway_n: [f64; 2],
+    peak_bank_yaw_nm: [f64; 2],
+    max_sinkage_m: [f64; 2],
+    min_ukc_m: [f64; 2],
+}
+
+impl Measure {
+    fn new(w: &World) -> Measure {
+        let hulls = hulls(w);
+        let c = cpa(&Motion::of_hull(&hulls[0]), &Motion::of_hull(&hulls[1]));
+        let mut m = Measure {
+            min_separation_m: f64::INFINITY,
+            min_distance_m: f64::INFINITY,
+            time_of_min_s: 0.0,
+            dcpa_m: c.dcpa_m,
+            tcpa_s: c.tcpa_s,
+            peak_sway_n: [0.0; 2],
+            peak_yaw_nm: [0.0; 2],
+            peak_bank_sway_n: [0.0; 2],
+            peak_bank_yaw_nm: [0.0; 2],
+            max_sinkage_m: [f64::NEG_INFINITY; 2],
+            min_ukc_m: [f64::INFINITY; 2],
+        };
+        m.observe(w);
+        m
+    }
+
+    fn observe(&mut self, w: &World) {
+        for k in 0..2 {
+            let f = &w.felt[k];
+            self.peak_sway_n[k] = self.peak_sway_n[k].max(f.ships[0].abs());
+            self.peak_yaw_nm[k] = self.peak_yaw_nm[k].max(f.ships[1].abs());
+            self.peak_bank_sway_n[k] = self.peak_bank_sway_n[k].max(f.bank[0].abs());
+            self.peak_bank_yaw_nm[k] = self.peak_bank_yaw_nm[k].max(f.bank[1].abs());
+            self.max_sinkage_m[k] = self.max_sinkage_m[k].max(w.vessels[k].sensed.squat.sinkage_m);
+            self.min_ukc_m[k] = self.min_ukc_m[k].min(f.ukc_m);
+        }
+        let [a, b] = hulls(w);
+        let d = ((b.x - a.x).powi(2) + (b.y - a.y).powi(2)).sqrt();
+        if d < self.min_distance_m {
+            self.min_distance_m = d;
+            self.time_of_min_s = w.time;
+        }
+        // The outlines are at least this far apart: only nearer than the least so far is
+        // the exact distance worth its GJK.
+        if d - contact::half_diagonal(&a) - contact::half_diagonal(&b) < self.min_separation_m {
+            self.min_separation_m = self.min_separation_m.min(contact::distance(&a, &b));
+        }
+    }
+
+    fn finish(self, w: &World, (status, failure): (Status, String)) -> Outcome {
+        let mut o = Outcome {
+            status,
+            failure,
+            simulated_s: w.time,
+            contact: false,
+            contact_s: f64::NAN,
+            grounding: [false; 2],
+            bank_contact: [false; 2],
+            near_miss: false,
+            min_separation_m: self.min_separation_m,
+            min_distance_m: self.min_distance_m,
+            time_of_min_s: self.time_of_min_s,
+            dcpa_m: self.dcpa_m,
+            tcpa_s: self.tcpa_s,
+            peak_sway_n: self.peak_sway_n,
+            peak_yaw_nm: self.peak_yaw_nm,
+            peak_bank_sway_n: self.peak_bank_sway_n,
+            peak_bank_yaw_nm: self.peak_bank_yaw_nm,
+            max_sinkage_m: self.max_sinkage_m,
+            min_ukc_m: self.min_ukc_m,
+            validity_steps: [0; 2],
+            validity: [String::new(), String::new()],
+        };
+        for e in &w.events.events {
+            let k = e.vessel.min(1);
+            match e.kind {
+                EventKind::HullContact => {
+                    if !o.contact {
+                        o.contact_s = e.start_s;
+                    }
+                    o.contact = true;
+                }
+                EventKind::Grounding => o.grounding[k] = true,
+                EventKind::BankContact => o.bank_contact[k] = true,
+                EventKind::NearMiss => o.near_miss = true,
+            }
+        }
+        for k in 0..2 {
+            let ex: Vec<_> = w.vessels[k].validity.exceeded().collect();
+            o.validity_steps[k] = ex.iter().map(|(_, e)| u64::from(e.steps)).sum();
+            o.validity[k] = ex
+                .iter()
+                .map(|(m, _)| m.name())
+                .collect::<Vec<_>>()
+                .join(";");
+        }
+        o
+    }
+}
+
+/// The two ships' hulls now: the world keeps them placed after each step's events.
+fn hulls(w: &World) -> [crate::interaction::ship_ship::Hull; 2] {
+    let hull = |k: usize| {
+        let v = &w.vessels[k];
+        crate::interaction::ship_ship::Hull::new(
+            v.state[0],
+            v.state[1],
+            v.state[2],
+            v.speed(),
+            v.ship.lpp,
+            v.ship.beam,
+            v.ship.draught,
+            w.felt[k].local.depth_m,
+        )
+    };
+    [hull(0), hull(1)]
+}
