@@ -1,0 +1,300 @@
+//! Monte Carlo encounter studies (issue 8): sharding and merging, a geometric known answer,
+//! reproducibility over threads, the bundled studies, and bad input.
+
+mod common;
+
+use std::path::Path;
+
+use common::{narrows, on_threads, stderr, stdout};
+use narrows::study::encounter::{Status, Study};
+use narrows::study::file::StudySource;
+use narrows::study::runner::{self, merge, run_shard};
+use narrows::study::shard::Shard;
+use narrows::study::stats::{Z_95, proportion};
+
+/// A head-on study in open water: thesis ships (B = 26 m) holding their lanes at `speed`,
+/// each offset uniformly in +-`c` m to its starboard, no ship-to-ship forces.
+fn head_on(runs: u64, c: f64, ship_ship: &str, helm: &str) -> String {
+    format!(
+        r#"
+[study]
+name = "known-answer"
+encounter = "head_on"
+runs = {runs}
+seed = 99
+duration_s = 400.0
+dt_s = 0.5
+worst_runs = 1
+
+[channel]
+kind = "open"
+
+[models]
+ship_ship = "{ship_ship}"
+
+[[fleet]]
+a = "thesis"
+b = "thesis"
+
+[[helm]]
+a = "{helm}"
+b = "{helm}"
+
+[sample]
+speed_a_kn = {{ kind = "fixed", value = 8.0 }}
+speed_b_kn = {{ kind = "uniform", min = 6.0, max = 8.0 }}
+offset_a_m = {{ kind = "uniform", min = -{c}, max = {c} }}
+offset_b_m = {{ kind = "uniform", min = -{c}, max = {c} }}
+gap_m = {{ kind = "uniform", min = 1500.0, max = 2000.0 }}
+h_over_t = {{ kind = "fixed", value = 3.0 }}
+"#
+    )
+}
+
+fn study(text: &str) -> Study {
+    Study::new(StudySource::parse(text, "test.toml", Path::new(".")).unwrap()).unwrap()
+}
+
+#[test]
+fn one_shard_of_200_equals_four_shards_of_50_merged_row_for_row() {
+    let s = study(&head_on(200, 30.0, "varyani", "rules_on"));
+    let (one, four) = (tempfile::tempdir().unwrap(), tempfile::tempdir().unwrap());
+    let r = run_shard(&s, Shard::ALL, one.path(), &|| {}).unwrap();
+    assert_eq!(r.runs, 200);
+    let whole = merge(one.path()).unwrap();
+    for i in 0..4 {
+        let r = run_shard(&s, Shard::new(i, 4).unwrap(), four.path(), &|| {}).unwrap();
+        assert_eq!(r.runs, 50);
+    }
+    // A missing shard is named before anything is merged.
+    std::fs::rename(
+        four.path().join("shards/shard-00002-of-00004.parquet"),
+        four.path().join("aside.parquet"),
+    )
+    .unwrap();
+    let e = merge(four.path()).unwrap_err();
+    assert!(e.problem.contains("missing shard 2 of 4"), "{e}");
+    std::fs::rename(
+        four.path().join("aside.parquet"),
+        four.path().join("shards/shard-00002-of-00004.parquet"),
+    )
+    .unwrap();
+    let sharded = merge(four.path()).unwrap();
+    assert_eq!(whole.table.rows(), 200);
+    // Row for row (through the CSV text: NaN marks what a run does not have, and NaN is not
+    // equal to itself).
+    assert_eq!(
+        sharded.table.to_csv(),
+        whole.table.to_csv(),
+        "the rows differ"
+    );
+    let bytes = |d: &Path| std::fs::read(runner::runs_path(d)).unwrap();
+    assert_eq!(
+        bytes(one.path()),
+        bytes(four.path()),
+        "runs.parquet differs"
+    );
+    assert_eq!(
+        std::fs::read(one.path().join("runs.csv")).unwrap(),
+        std::fs::read(four.path().join("runs.csv")).unwrap()
+    );
+    // A finished shard is skipped on a rerun, its file untouched.
+    let before = std::fs::read(runner::shard_path(four.path(), Shard::new(1, 4).unwrap())).unwrap();
+    let again = run_shard(&s, Shard::new(1, 4).unwrap(), four.path(), &|| {}).unwrap();
+    assert!(again.skipped);
+    let after = std::fs::read(runner::shard_path(four.path(), Shard::new(1, 4).unwrap())).unwrap();
+    assert_eq!(before, after);
+}
+
+/// P(|U1 + U2| < s) for U1, U2 uniform on [-c, c] (s <= 2c): their sum is triangular on
+/// [-2c, 2c], so the probability is 1 - (1 - s / 2c)^2.
+fn overlap_fraction(s: f64, c: f64) -> f64 {
+    1.0 - (1.0 - s / (2.0 * c)).powi(2)
+}
+
+#[test]
+fn contact_probability_of_ships_holding_course_is_the_fraction_of_overlapping_lanes() {
+    // Head-on, A's lane at +offset_a east and B's at -offset_b (each to its own starboard):
+    // the lanes are offset_a + offset_b apart, and the hulls meet when that is under the sum
+    // of the half beams, 26 m. Holding course (rules off) with no interaction forces, the
+    // contact probability is geometric.
+    let (runs, c) = (600, 40.0);
+    let s = study(&head_on(runs, c, "none", "rules_off"));
+    let dir = tempfile::tempdir().unwrap();
+    run_shard(&s, Shard::ALL, dir.path(), &|| {}).unwrap();
+    let m = merge(dir.path()).unwrap();
+    let t = &m.table;
+    let status = t.strs("status").unwrap();
+    assert!(
+        status.iter().all(|s| s == Status::Completed.name()),
+        "{status:?}"
+    );
+    let hits = t.bools("contact").unwrap().iter().filter(|c| **c).count() as u64;
+    let p = proportion(hits, runs, Z_95).unwrap();
+    let want = overlap_fraction(26.0, c);
+    assert!(
+        p.low <= want && want <= p.high,
+        "P(contact) {:.4} ({:.4} to {:.4}) against the geometric {want:.4}",
+        p.estimate,
+        p.low,
+        p.high
+    );
+    // Run by run: every contact has overlapping lanes, and every pass has lanes apart, but
+    // within 1.5 m of the edge: a helmsman holding a lane crabs by the hull's small drift
+    // angle (its constant Y'0 and N'0), which swings the bow out by L/2 sin(drift).
+    let (oa, ob) = (t.f64s("offset_a_m").unwrap(), t.f64s("offset_b_m").unwrap());
+    let contact = t.bools("contact").unwrap();
+    for i in 0..t.rows() {
+        let apart = (oa[i] + ob[i]).abs();
+        if (apart - 26.0).abs() > 1.5 {
+            assert_eq!(
+                contact[i],
+                apart < 26.0,
+                "run {i}: lanes {apart:.2} m apart"
+            );
+        }
+    }
+    // And a pass's least separation is what the lanes leave between the hulls.
+    let sep = t.f64s("min_separation_m").unwrap();
+    for i in 0..t.rows() {
+        let apart = (oa[i] + ob[i]).abs();
+        if apart > 27.5 {
+            assert!(
+                (sep[i] - (apart - 26.0)).abs() < 1.5,
+                "run {i}: {} against {}",
+                sep[i],
+                apart - 26.0
+            );
+        }
+    }
+}
+
+#[test]
+fn the_rows_are_byte_identical_for_any_thread_count() {
+    let s = study(&head_on(60, 30.0, "varyani", "rules_on"));
+    let bytes = |threads: usize| {
+        let dir = tempfile::tempdir().unwrap();
+        on_threads(threads, || {
+            run_shard(&s, Shard::ALL, dir.path(), &|| {}).unwrap()
+        });
+        std::fs::read(runner::shard_path(dir.path(), Shard::ALL)).unwrap()
+    };
+    let one = bytes(1);
+    assert_eq!(one, bytes(2));
+    assert_eq!(one, bytes(3));
+}
+
+#[test]
+fn a_run_is_its_draws_whatever_ran_before() {
+    let s = study(&head_on(50, 30.0, "varyani", "rules_on"));
+    // Debug text compares NaN fields (no crossing angle here) as equal.
+    let d = s.draw(17);
+    assert_eq!(format!("{d:?}"), format!("{:?}", s.draw(17)));
+    let o = s.run(&d, None);
+    let _ = s.run(&s.draw(3), None);
+    assert_eq!(format!("{o:?}"), format!("{:?}", s.run(&d, None)));
+    // Head-on on parallel lanes, each ship offset to its own starboard: the drawn DCPA is
+    // the lanes' distance apart, |offset_a + offset_b|.
+    assert!((o.dcpa_m - (d.offset_m[0] + d.offset_m[1]).abs()).abs() < 1e-6);
+}
+
+/// Write `text` as a study file in a temporary directory and run `narrows ARGS` on it.
+fn cli(text: &str, extra: &[&str]) -> (std::process::Output, tempfile::TempDir) {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("study.toml"), text).unwrap();
+    let mut args = vec!["montecarlo", "study.toml", "--out", "out", "--no-figures"];
+    args.extend_from_slice(extra);
+    (narrows(&args, dir.path()), dir)
+}
+
+#[test]
+fn the_command_runs_a_study_to_its_summary_and_worst_run_logs() {
+    let (o, dir) = cli(&head_on(40, 30.0, "varyani", "rules_on"), &["--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let s: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(s["runs"], 40);
+    let p = &s["probabilities"]["contact"];
+    assert!(p["low_95"].as_f64().unwrap() <= p["estimate"].as_f64().unwrap());
+    let worst = s["worst_runs"][0]["mcap"].as_str().unwrap();
+    let log = std::fs::read(dir.path().join(worst)).unwrap();
+    let i = narrows::record::mcap::inspect::inspect(&log);
+    assert!(i.messages > 0);
+    assert!(dir.path().join("out/runs.parquet").exists());
+    assert!(dir.path().join("out/summary.json").exists());
+    // summarise again, from the rows alone: the same summary.
+    let again = narrows(&["summarise", "out", "--no-figures", "--json"], dir.path());
+    assert!(again.status.success(), "{}", stderr(&again));
+    let s2: serde_json::Value = serde_json::from_str(&stdout(&again)).unwrap();
+    assert_eq!(s["probabilities"], s2["probabilities"]);
+    assert_eq!(s["quantiles"], s2["quantiles"]);
+}
+
+/// The command exits with 2 and names the file, the field and a fix.
+fn refused(text: &str, extra: &[&str], field: &str, problem: &str) {
+    let (o, dir) = cli(text, extra);
+    let e = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{e}");
+    assert!(e.contains(field), "no {field} in: {e}");
+    assert!(e.contains(problem), "no '{problem}' in: {e}");
+    assert!(!dir.path().join("out").exists(), "output left behind: {e}");
+}
+
+#[test]
+fn bad_studies_are_refused_with_the_field_named() {
+    let good = head_on(10, 30.0, "varyani", "rules_on");
+    refused(
+        &good.replace("min = 6.0, max = 8.0", "min = 8.0, max = 6.0"),
+        &[],
+        "sample.speed_b_kn",
+        "above",
+    );
+    refused(
+        &good.replace("b = \"thesis\"", "b = \"titanic\""),
+        &[],
+        "fleet[0].b",
+        "titanic",
+    );
+    refused(
+        &good.replace("runs = 10", "runs = 0"),
+        &[],
+        "study.runs",
+        "0 runs",
+    );
+    refused(&good, &["--shard", "4", "--shards", "4"], "--shard", "4");
+    refused(
+        &good.replace("seed = 99", "seed = 99\ncolour = 1"),
+        &[],
+        "colour",
+        "unknown field",
+    );
+    refused(
+        &good.replace("value = 3.0", "value = 0.9"),
+        &[],
+        "sample.h_over_t",
+        "bottom",
+    );
+    refused(
+        &good.replace("kind = \"open\"", "kind = \"straight\"\nwidth_m = -5.0"),
+        &[],
+        "channel.width_m",
+        "-5",
+    );
+}
+
+#[test]
+fn the_bundled_studies_load_and_their_first_runs_complete() {
+    for name in ["thesis-meeting", "thesis-overtaking", "harbour-meeting"] {
+        let p = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("studies/{name}.toml"));
+        let s = Study::new(StudySource::load(&p).unwrap()).unwrap();
+        for run in 0..4 {
+            let o = s.run(&s.draw(run), None);
+            assert_eq!(
+                o.status,
+                Status::Completed,
+                "{name} run {run}: {}",
+                o.failure
+            );
+            assert!(o.min_separation_m > 0.0 || o.contact, "{name} run {run}");
+        }
+    }
+}
