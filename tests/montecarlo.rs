@@ -298,3 +298,90 @@ fn the_bundled_studies_load_and_their_first_runs_complete() {
         }
     }
 }
+
+#[test]
+fn halving_the_step_keeps_every_runs_outcome() {
+    // Convergence: the same draws at dt 0.5 s and 0.25 s, helmsmen following the rules and
+    // the interaction forces on. Each run's contact and near miss agree, and the least
+    // separation moves by under 2 m (a tenth of the helmsmen's moves).
+    let text = head_on(60, 30.0, "varyani", "rules_on");
+    let (coarse, fine) = (
+        study(&text),
+        study(&text.replace("dt_s = 0.5", "dt_s = 0.25")),
+    );
+    for run in 0..60 {
+        let (a, b) = (
+            coarse.run(&coarse.draw(run), None),
+            fine.run(&fine.draw(run), None),
+        );
+        assert_eq!(a.status, Status::Completed, "run {run}: {}", a.failure);
+        assert_eq!(b.status, Status::Completed, "run {run}: {}", b.failure);
+        assert_eq!(a.contact, b.contact, "run {run}");
+        assert_eq!(a.near_miss, b.near_miss, "run {run}");
+        assert!(
+            (a.min_separation_m - b.min_separation_m).abs() < 2.0,
+            "run {run}: {} against {}",
+            a.min_separation_m,
+            b.min_separation_m
+        );
+    }
+}
+
+/// A crossing in open water, B from A's starboard at 60-120 deg, both due at the crossing
+/// point together (B's point within +-20 m of A's).
+fn crossing(helm: &str) -> String {
+    format!(
+        r#"
+[study]
+name = "crossing"
+encounter = "crossing"
+runs = 120
+seed = 5
+
+[channel]
+kind = "open"
+
+[[fleet]]
+a = "thesis"
+b = "thesis"
+
+[[helm]]
+a = "{helm}"
+b = "{helm}"
+
+[sample]
+speed_a_kn = {{ kind = "uniform", min = 6.0, max = 10.0 }}
+speed_b_kn = {{ kind = "uniform", min = 6.0, max = 10.0 }}
+offset_b_m = {{ kind = "uniform", min = -20.0, max = 20.0 }}
+gap_m = {{ kind = "uniform", min = 1500.0, max = 2000.0 }}
+h_over_t = {{ kind = "fixed", value = 2.0 }}
+crossing_angle_deg = {{ kind = "uniform", min = 60.0, max = 120.0 }}
+"#
+    )
+}
+
+#[test]
+fn a_crossing_is_drawn_on_collision_course_and_the_give_way_ship_acts() {
+    let count = |helm: &str| {
+        let s = study(&crossing(helm));
+        let mut contacts = 0;
+        for run in 0..120 {
+            let d = s.draw(run);
+            let o = s.run(&d, None);
+            assert_eq!(o.status, Status::Completed, "run {run}: {}", o.failure);
+            // As drawn, B passes A's lane within 20 m of where A is then: the straight-line
+            // prediction misses by less than that.
+            assert!(o.dcpa_m < 20.0, "run {run}: DCPA {}", o.dcpa_m);
+            contacts += u32::from(o.contact);
+        }
+        contacts
+    };
+    let (off, on) = (count("rules_off"), count("rules_on"));
+    // Holding course, nearly every crossing ends in contact; with A giving way (rule 15),
+    // most are avoided.
+    assert!(off >= 110, "{off} contacts of 120 holding course");
+    assert!(
+        on * 3 < off,
+        "{on} contacts with the rules against {off} without"
+    );
+}
