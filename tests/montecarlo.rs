@@ -242,43 +242,73 @@ fn refused(text: &str, extra: &[&str], field: &str, problem: &str) {
 #[test]
 fn bad_studies_are_refused_with_the_field_named() {
     let good = head_on(10, 30.0, "varyani", "rules_on");
-    refused(
-        &good.replace("min = 6.0, max = 8.0", "min = 8.0, max = 6.0"),
-        &[],
-        "sample.speed_b_kn",
-        "above",
-    );
-    refused(
-        &good.replace("b = \"thesis\"", "b = \"titanic\""),
-        &[],
-        "fleet[0].b",
-        "titanic",
-    );
-    refused(
-        &good.replace("runs = 10", "runs = 0"),
-        &[],
-        "study.runs",
-        "0 runs",
-    );
-    refused(&good, &["--shard", "4", "--shards", "4"], "--shard", "4");
-    refused(
-        &good.replace("seed = 99", "seed = 99\ncolour = 1"),
-        &[],
-        "colour",
-        "unknown field",
-    );
-    refused(
-        &good.replace("value = 3.0", "value = 0.9"),
-        &[],
-        "sample.h_over_t",
-        "bottom",
-    );
-    refused(
-        &good.replace("kind = \"open\"", "kind = \"straight\"\nwidth_m = -5.0"),
-        &[],
-        "channel.width_m",
-        "-5",
-    );
+    // (replace, with, extra flags, the field named, a word of the problem)
+    let cases: [(&str, &str, &[&str], &str, &str); 8] = [
+        (
+            "min = 6.0, max = 8.0",
+            "min = 8.0, max = 6.0",
+            &[],
+            "sample.speed_b_kn",
+            "above",
+        ),
+        (
+            "b = \"thesis\"",
+            "b = \"titanic\"",
+            &[],
+            "fleet[0].b",
+            "titanic",
+        ),
+        ("runs = 10", "runs = 0", &[], "study.runs", "0 runs"),
+        ("", "", &["--shard", "4", "--shards", "4"], "--shard", "4"),
+        (
+            "seed = 99",
+            "seed = 99\ncolour = 1",
+            &[],
+            "colour",
+            "unknown field",
+        ),
+        (
+            "value = 3.0",
+            "value = 0.9",
+            &[],
+            "sample.h_over_t",
+            "bottom",
+        ),
+        (
+            "kind = \"open\"",
+            "kind = \"straight\"\nwidth_m = -5.0",
+            &[],
+            "channel.width_m",
+            "-5",
+        ),
+        (
+            "gap_m = { kind = \"uniform\", min = 1500.0",
+            "gap_m = { kind = \"uniform\", min = f",
+            &[],
+            "study.toml",
+            "gap_m",
+        ),
+    ];
+    for (from, to, extra, field, problem) in cases {
+        let text = if from.is_empty() {
+            good.clone()
+        } else {
+            good.replace(from, to)
+        };
+        assert!(
+            from.is_empty() || text != good,
+            "'{from}' is not in the study"
+        );
+        refused(&text, extra, field, problem);
+    }
+    // A fairway channel whose file is not there (and no H/T: the fairway has its depths).
+    let fairway = good
+        .replace(
+            "kind = \"open\"",
+            "kind = \"fairway\"\nfile = \"nowhere.toml\"\nfrom = \"a\"\nto = \"b\"",
+        )
+        .replace("h_over_t = { kind = \"fixed\", value = 3.0 }", "");
+    refused(&fairway, &[], "channel.file", "nowhere.toml");
 }
 
 #[test]
@@ -384,4 +414,34 @@ fn a_crossing_is_drawn_on_collision_course_and_the_give_way_ship_acts() {
         on * 3 < off,
         "{on} contacts with the rules against {off} without"
     );
+}
+
+#[test]
+fn the_command_writes_the_same_rows_on_one_thread_and_on_two() {
+    let text = head_on(30, 30.0, "varyani", "rules_on");
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("study.toml"), &text).unwrap();
+    let run = |threads: &str, out: &str| {
+        let o = narrows(
+            &[
+                "--threads",
+                threads,
+                "montecarlo",
+                "study.toml",
+                "--out",
+                out,
+                "--no-figures",
+            ],
+            dir.path(),
+        );
+        assert!(o.status.success(), "{}", stderr(&o));
+        // The summary reports the models used outside their fitted range.
+        assert!(
+            stdout(&o).contains("outside a model's fitted range"),
+            "{}",
+            stdout(&o)
+        );
+        std::fs::read(dir.path().join(out).join("runs.parquet")).unwrap()
+    };
+    assert_eq!(run("1", "one"), run("2", "two"));
 }

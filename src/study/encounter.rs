@@ -123,7 +123,9 @@ pub struct Outcome {
 }
 
 impl Outcome {
-    fn failed(status: Status, failure: String) -> Outcome {
+    /// An outcome with nothing measured (NaN, no event): a run that could not be set up, or
+    /// the start of a measured one.
+    fn unmeasured(status: Status, failure: String) -> Outcome {
         Outcome {
             status,
             failure,
@@ -396,7 +398,7 @@ impl Study {
     pub fn run(&self, d: &Draw, mut recorder: Option<&mut Recorder>) -> Outcome {
         let mut world = match self.world(d) {
             Ok(w) => w,
-            Err(why) => return Outcome::failed(Status::Unplaceable, why),
+            Err(why) => return Outcome::unmeasured(Status::Unplaceable, why),
         };
         let f = self.file();
         let steps = (f.study.duration_s / f.study.dt_s).round() as u64;
@@ -543,14 +545,7 @@ impl Measure {
 
     fn finish(self, w: &World, (status, failure): (Status, String)) -> Outcome {
         let mut o = Outcome {
-            status,
-            failure,
             simulated_s: w.time,
-            contact: false,
-            contact_s: f64::NAN,
-            grounding: [false; 2],
-            bank_contact: [false; 2],
-            near_miss: false,
             min_separation_m: self.min_separation_m,
             min_distance_m: self.min_distance_m,
             time_of_min_s: self.time_of_min_s,
@@ -562,8 +557,7 @@ impl Measure {
             peak_bank_yaw_nm: self.peak_bank_yaw_nm,
             max_sinkage_m: self.max_sinkage_m,
             min_ukc_m: self.min_ukc_m,
-            validity_steps: [0; 2],
-            validity: [String::new(), String::new()],
+            ..Outcome::unmeasured(status, failure)
         };
         for e in &w.events.events {
             let k = e.vessel.min(1);

@@ -224,6 +224,25 @@ pub fn summary_text(s: &Value) -> String {
             num(&q["max"]),
         ));
     }
+    // The empirical models used outside their fitted ranges: reported, never silent.
+    out.push('\n');
+    for side in ["a", "b"] {
+        let v = &s["validity"][side];
+        let models: Vec<String> = v["runs_by_model"]
+            .as_object()
+            .map(|m| m.iter().map(|(k, n)| format!("{k} in {n}")).collect())
+            .unwrap_or_default();
+        out.push_str(&format!(
+            "ship {}: outside a model's fitted range in {} runs{}\n",
+            side.to_uppercase(),
+            v["runs_outside"],
+            if models.is_empty() {
+                String::new()
+            } else {
+                format!(" ({})", models.join(", "))
+            }
+        ));
+    }
     out
 }
 
