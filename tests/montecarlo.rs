@@ -104,6 +104,11 @@ fn one_shard_of_200_equals_four_shards_of_50_merged_row_for_row() {
     assert!(again.skipped);
     let after = std::fs::read(runner::shard_path(four.path(), Shard::new(1, 4).unwrap())).unwrap();
     assert_eq!(before, after);
+    // A changed study is not taken as done by the old one's shard.
+    let changed =
+        study(&head_on(200, 30.0, "varyani", "rules_on").replace("seed = 99", "seed = 100"));
+    let e = run_shard(&changed, Shard::new(1, 4).unwrap(), four.path(), &|| {}).unwrap_err();
+    assert!(e.to_string().contains("another study"), "{e}");
 }
 
 /// P(|U1 + U2| < s) for U1, U2 uniform on [-c, c] (s <= 2c): their sum is triangular on

@@ -149,6 +149,17 @@ pub fn summarise_cmd(a: SummariseArgs) -> anyhow::Result<()> {
             .unwrap_or_default()
     };
     let study = study_of(&get(META_STUDY), &get(META_SOURCE), a.study.as_deref())?;
+    // The rows of this version's table: a file of other columns is not summarised.
+    let want = narrows::study::rows::table(&study, &[]);
+    if table.schema() != want.schema() {
+        return Err(InputError::new(
+            path.display().to_string(),
+            "",
+            "does not hold the columns of a study's rows (another program's file, or another version's)",
+            "merge the shards again with this version (`narrows merge DIR`)",
+        )
+        .into());
+    }
     summarise(&study, &table, &a.dir, !a.no_figures, a.json)
 }
 

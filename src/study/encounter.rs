@@ -342,17 +342,23 @@ impl Study {
         let f = self.file();
         let speed = [kn_to_ms(d.speed_kn[0]), kn_to_ms(d.speed_kn[1])];
         if let Some(r) = &self.fairway {
-            let total = r.forward.length_m();
-            let (b_track, b_along) = match f.study.encounter {
-                EncounterKind::HeadOn => (&r.backward, total - d.gap_m),
-                _ => (&r.forward, d.gap_m),
+            // B's route (the lanes of the two ways differ in length at the bends), and how
+            // far along it B starts.
+            let b_track = match f.study.encounter {
+                EncounterKind::HeadOn => &r.backward,
+                _ => &r.forward,
             };
+            let total = b_track.length_m();
             if d.gap_m.is_nan() || d.gap_m >= total - ships[1].lpp {
                 return Err(format!(
                     "a gap of {:.0} m leaves B beyond the route's end ({total:.0} m long)",
                     d.gap_m
                 ));
             }
+            let b_along = match f.study.encounter {
+                EncounterKind::HeadOn => total - d.gap_m,
+                _ => d.gap_m,
+            };
             let start = |t: &crate::helm::los::Track, along: f64, offset: f64| {
                 let t = crate::traffic::track_from(t, along, 0.0);
                 let (a, b) = (t.points[0], t.points[1]);

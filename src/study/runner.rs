@@ -93,6 +93,28 @@ pub fn run_shard(
     let n = study.file().study.runs;
     let range = shard.runs(n);
     if path.exists() {
+        // Done already, if by this study: another study's shard is not taken for this one's.
+        let kv = Table::read_parquet_metadata(&path).map_err(|e| {
+            InputError::new(
+                path.display().to_string(),
+                "",
+                e,
+                "remove the file, and run the shard again",
+            )
+        })?;
+        let text = kv
+            .iter()
+            .find(|(k, _)| k == META_STUDY)
+            .map(|(_, v)| v.as_str());
+        if text != Some(study.source.text.as_str()) {
+            return Err(InputError::new(
+                path.display().to_string(),
+                META_STUDY,
+                "is a shard of another study (or of this study file before it was changed)",
+                "give this study its own --out directory, or remove the old shards",
+            )
+            .into());
+        }
         return Ok(ShardRun {
             shard,
             path,

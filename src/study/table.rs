@@ -282,25 +282,38 @@ impl Table {
         write_atomic(path, &bytes)
     }
 
+    /// The key-value metadata of a Parquet file, without its rows.
+    pub fn read_parquet_metadata(path: &Path) -> Result<Vec<(String, String)>, String> {
+        let file = File::open(path).map_err(|e| format!("cannot be read: {e}"))?;
+        let reader = SerializedFileReader::new(file).map_err(|e| format!("is not Parquet: {e}"))?;
+        Ok(key_values(&reader))
+    }
+
+    /// The names and types of the columns, in order.
+    pub fn schema(&self) -> Vec<(&str, &'static str)> {
+        self.columns
+            .iter()
+            .map(|(n, c)| (n.as_str(), c.parquet_type()))
+            .collect()
+    }
+
     /// Read a Parquet file of required columns (as this module writes them), with its
     /// key-value metadata.
     pub fn read_parquet(path: &Path) -> Result<(Table, Vec<(String, String)>), String> {
         let file = File::open(path).map_err(|e| format!("cannot be read: {e}"))?;
         let reader = SerializedFileReader::new(file).map_err(|e| format!("is not Parquet: {e}"))?;
         let meta = reader.metadata();
-        let kv = meta
-            .file_metadata()
-            .key_value_metadata()
-            .map(|kv| {
-                kv.iter()
-                    .map(|e| (e.key.clone(), e.value.clone().unwrap_or_default()))
-                    .collect()
-            })
-            .unwrap_or_default();
+        let kv = key_values(&reader);
         let schema = meta.file_metadata().schema_descr();
         let mut columns: Vec<(String, Column)> = Vec::with_capacity(schema.num_columns());
         for c in schema.columns() {
             use parquet::basic::Type;
+            if c.max_def_level() != 0 || c.max_rep_level() != 0 {
+                return Err(format!(
+                    "column {} is optional or repeated, not a column narrows writes",
+                    c.name()
+                ));
+            }
             let col = match c.physical_type() {
                 Type::DOUBLE => Column::F64(Vec::new()),
                 Type::INT64 => Column::I64(Vec::new()),
@@ -354,6 +367,20 @@ impl Table {
         }
         Ok((Table { columns }, kv))
     }
+}
+
+/// A Parquet file's key-value metadata.
+fn key_values(reader: &SerializedFileReader<File>) -> Vec<(String, String)> {
+    reader
+        .metadata()
+        .file_metadata()
+        .key_value_metadata()
+        .map(|kv| {
+            kv.iter()
+                .map(|e| (e.key.clone(), e.value.clone().unwrap_or_default()))
+                .collect()
+        })
+        .unwrap_or_default()
 }
 
 #[cfg(test)]
