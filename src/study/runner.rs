@@ -195,9 +195,16 @@ pub fn merge(dir: &Path) -> Result<Merged, InputError> {
         .map(|i| i.to_string())
         .collect();
     if !missing.is_empty() {
+        let more = match missing.len() {
+            n if n > 10 => format!(" and {} more", n - 10),
+            _ => String::new(),
+        };
         return Err(err(
             "",
-            format!("is missing shard {} of {count}", missing.join(", ")),
+            format!(
+                "is missing shard {}{more} of {count}",
+                missing[..missing.len().min(10)].join(", ")
+            ),
             "run the missing shards (`--shard I --shards N`), then merge again",
         ));
     }

@@ -15,6 +15,7 @@ study=${1:?usage: slurm-array.sh STUDY.toml OUT_DIR SHARDS}
 out=${2:?usage: slurm-array.sh STUDY.toml OUT_DIR SHARDS}
 shards=${3:?usage: slurm-array.sh STUDY.toml OUT_DIR SHARDS}
 narrows=${NARROWS:-target/release/narrows}
+mkdir -p "$out/logs"   # Slurm does not make the --output directory
 
 array=$(sbatch --parsable \
   --job-name=narrows-mc \
