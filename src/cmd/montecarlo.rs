@@ -185,7 +185,24 @@ fn study_of(text: &str, source: &str, given: Option<&Path>) -> anyhow::Result<St
             StudySource::parse(text, source, base)?
         }
     };
-    Ok(Study::new(src)?)
+    Study::new(src).map_err(|e| {
+        // The study's relative paths start where it ran from; from elsewhere, say how to
+        // point at it.
+        if given.is_none() && !Path::new(source).exists() {
+            InputError::new(
+                source,
+                e.field.clone(),
+                format!(
+                    "{} (the study ran as {source}, which is not there from this directory)",
+                    e.problem
+                ),
+                "run summarise from the directory the study ran in, or give --study with the study file",
+            )
+            .into()
+        } else {
+            anyhow::Error::from(e)
+        }
+    })
 }
 
 /// Write the summary, its figures and the worst runs' logs into `dir`, and print it.

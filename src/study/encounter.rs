@@ -5,7 +5,10 @@
 //! this order, so that a run depends on the master seed and its id alone: the ship pair, the
 //! helmsman pair, speed A, speed B, offset A, offset B, gap, H/T, crossing angle. The world is
 //! then built as [`super::file`] says, and stepped for the study's duration, or until both
-//! ships are stopped (by a contact, with each other or a bank: nothing can change after).
+//! ships are stopped (by a contact, with each other or a bank: nothing can change after), or
+//! until a ship has come to the end of its route (on a fairway: it would leave the fairway
+//! there, as a traffic's ship leaves the world; in a straight channel or open water the lanes
+//! are longer than either ship can sail in the duration). `simulated_s` says when it ended.
 //!
 //! What a run measures, each step:
 //! - the least distance between the hull outlines ([`crate::world::contact::distance`], 0 in
@@ -342,33 +345,37 @@ impl Study {
         let f = self.file();
         let speed = [kn_to_ms(d.speed_kn[0]), kn_to_ms(d.speed_kn[1])];
         if let Some(r) = &self.fairway {
-            // B's route (the lanes of the two ways differ in length at the bends), and how
-            // far along it B starts.
+            // A starts a ship length along its route, as a traffic's ship enters; B `gap_m`
+            // further along the route, on its own lane (the two ways' lanes differ in length
+            // at the bends, so B's place is taken along its own).
+            let a_along = ships[0].lpp;
             let b_track = match f.study.encounter {
                 EncounterKind::HeadOn => &r.backward,
                 _ => &r.forward,
             };
             let total = b_track.length_m();
-            if d.gap_m.is_nan() || d.gap_m >= total - ships[1].lpp {
+            let b_along = match f.study.encounter {
+                EncounterKind::HeadOn => total - a_along - d.gap_m,
+                _ => a_along + d.gap_m,
+            };
+            if b_along.is_nan() || b_along < 0.0 || b_along > total - ships[1].lpp {
                 return Err(format!(
-                    "a gap of {:.0} m leaves B beyond the route's end ({total:.0} m long)",
+                    "a gap of {:.0} m puts B beyond the route's end ({total:.0} m long)",
                     d.gap_m
                 ));
             }
-            let b_along = match f.study.encounter {
-                EncounterKind::HeadOn => total - d.gap_m,
-                _ => d.gap_m,
-            };
-            let start = |t: &crate::helm::los::Track, along: f64, offset: f64| {
-                let t = crate::traffic::track_from(t, along, 0.0);
+            // Turns are taken over the acceptance radius, as in a traffic's tracks.
+            let start = |t: &crate::helm::los::Track, along: f64, offset: f64, k: usize| {
+                let probe = f.helmsman.acceptance_l * ships[k].lpp;
+                let t = crate::traffic::track_from(t, along, probe);
                 let (a, b) = (t.points[0], t.points[1]);
                 let psi = (b[1] - a[1]).atan2(b[0] - a[0]);
                 let p = starboard(a, psi, offset);
                 (t, [p[0], p[1], psi])
             };
             return Ok([
-                start(&r.forward, 0.0, d.offset_m[0]),
-                start(b_track, b_along, d.offset_m[1]),
+                start(&r.forward, a_along, d.offset_m[0], 0),
+                start(b_track, b_along, d.offset_m[1], 1),
             ]);
         }
         // Long enough for either ship to sail on at twice its speed for the whole run.
@@ -416,7 +423,8 @@ impl Study {
             status = (Status::Diverged, format!("recording: {e}"));
         }
         for _ in 0..steps {
-            if status.0 != Status::Completed || world.stranded.iter().all(|s| *s) {
+            let over = world.stranded.iter().all(|s| *s) || world.helms.iter().any(|h| h.arrived());
+            if status.0 != Status::Completed || over {
                 break;
             }
             if let Err(e) = world.step() {

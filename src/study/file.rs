@@ -39,12 +39,12 @@
 //! `gap_m` ahead of A along the axis: heading south for a head-on encounter, `offset_b_m` to
 //! its own starboard (west); heading north for an overtaking, `offset_b_m` to the east; for a
 //! crossing (open water only), B comes from A's starboard, its heading `crossing_angle_deg`
-//! (default 90) to port of A's, placed so that both would reach the crossing point `gap_m` ahead of A at
-//! the same time, and `offset_b_m` moves B's crossing point further along A's track. Each
-//! helmsman keeps a straight lane through its start. On a fairway, A sails its route (`from`, `to`) from its
-//! start and B sails it the other way (head-on) or the same way `gap_m` ahead (overtaking);
-//! the offsets there move each ship off its lane at the start, and its helmsman brings it
-//! back.
+//! (default 90) to port of A's, placed so that both would reach the crossing point `gap_m`
+//! ahead of A at the same time, and `offset_b_m` moves B's crossing point further along A's
+//! track. Each helmsman keeps a straight lane through its start. On a fairway, A sails its
+//! route (`from`, `to`) from a ship length past `from`, and B sails it the other way
+//! (head-on) or the same way (overtaking) from `gap_m` further along; the offsets there move
+//! each ship off its lane at the start, and its helmsman brings it back.
 //!
 //! Defaults and every check are here; unknown keys are errors.
 
@@ -286,6 +286,17 @@ fn check(f: &StudyFile, src: &str) -> Result<(), InputError> {
     let c = Checker { source: src };
     let s = &f.study;
     crate::scenario::check_name(src, "study.name", &s.name)?;
+    if s.seed > i64::MAX as u64 {
+        return Err(InputError::new(
+            src,
+            "study.seed",
+            format!(
+                "{} does not fit the rows' 64-bit signed seed column",
+                s.seed
+            ),
+            "give a seed below 2^63",
+        ));
+    }
     if s.runs == 0 || s.runs > MAX_RUNS {
         return Err(InputError::new(
             src,
