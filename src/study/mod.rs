@@ -1,12 +1,13 @@
 //! Studies over many runs (issues 8 and 9; studies.md sections 1, 3, 4 and 6).
 //!
 //! A Monte Carlo encounter study ([`file`]: the study file) samples two-ship encounters
-//! ([`sampling`]: the distributions; [`encounter`]: one run and what it measures), runs them
+//! ([`sampling`]: the distributions; [`encounter`]: one run; [`outcome`]: what it measures), runs them
 //! in shards over a cluster ([`shard`], [`runner`]), keeps one row a run ([`rows`], written
 //! by [`table`] to Parquet and CSV), and summarises the rows ([`summary`], with [`stats`]).
 
 pub mod encounter;
 pub mod file;
+pub mod outcome;
 pub mod rows;
 pub mod runner;
 pub mod sampling;
