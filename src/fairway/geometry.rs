@@ -155,6 +155,9 @@ pub struct Geometry {
     pub banks: Vec<BankPiece>,
     corridor_bvh: Bvh,
     bank_bvh: Bvh,
+    /// Each bank piece's box, worked out once (a piece's polyline costs an allocation and,
+    /// for an arc, a sine and cosine a point).
+    bank_boxes: Vec<Aabb>,
     legs: Vec<LegSection>,
     /// Each corridor's own pieces: (along-corridor parameter of the piece's middle, piece),
     /// sorted by the parameter within each corridor's range.
@@ -348,9 +351,10 @@ impl Geometry {
             c.own = (start as u32, count);
             c.own_half_m = half;
         }
+        let bank_boxes: Vec<Aabb> = banks.iter().map(|p| p.aabb()).collect();
         let bank_bvh = Bvh::from_iter(
             BvhBuildStrategy::default(),
-            banks.iter().enumerate().map(|(i, p)| (i, p.aabb())),
+            bank_boxes.iter().copied().enumerate(),
         );
         // For each corridor: the other corridors' pieces within reach of a point inside it,
         // and the clean stretch of its centreline.
@@ -398,6 +402,7 @@ impl Geometry {
             banks,
             corridor_bvh,
             bank_bvh,
+            bank_boxes,
             legs: f.legs.iter().map(leg_section).collect(),
             own_pieces,
             foreign_pieces,
@@ -494,7 +499,7 @@ impl Geometry {
             }
             let (ff, fc) = c.foreign;
             for &i in &self.foreign_pieces[ff as usize..(ff + fc) as usize] {
-                let b = self.banks[i as usize].aabb();
+                let b = &self.bank_boxes[i as usize];
                 let dx = (b.mins.x - p[0]).max(p[0] - b.maxs.x).max(0.0);
                 let dy = (b.mins.y - p[1]).max(p[1] - b.maxs.y).max(0.0);
                 if dx * dx + dy * dy < bound(&best) {
