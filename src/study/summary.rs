@@ -26,7 +26,7 @@ pub const EVENTS: [(&str, &str); 5] = [
 ];
 
 /// The continuous outcomes the summary gives quantiles of.
-pub const CONTINUOUS: [&str; 13] = [
+pub const CONTINUOUS: [&str; 14] = [
     "min_separation_m",
     "min_distance_m",
     "dcpa_m",
@@ -40,6 +40,7 @@ pub const CONTINUOUS: [&str; 13] = [
     "a_min_ukc_m",
     "b_min_ukc_m",
     "a_peak_bank_sway_n",
+    "b_peak_bank_sway_n",
 ];
 
 /// The quantiles reported.
