@@ -142,12 +142,7 @@ pub fn summarise_cmd(a: SummariseArgs) -> anyhow::Result<()> {
             "give a study's output directory after `narrows merge` (it holds runs.parquet)",
         )
     })?;
-    let get = |k: &str| {
-        kv.iter()
-            .find(|(key, _)| key == k)
-            .map(|(_, v)| v.clone())
-            .unwrap_or_default()
-    };
+    let get = |k: &str| runner::meta_value(&kv, k);
     let study = study_of(&get(META_STUDY), &get(META_SOURCE), a.study.as_deref())?;
     // The rows of this version's table: a file of other columns is not summarised.
     let want = narrows::study::rows::table(&study, &[]);

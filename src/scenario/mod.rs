@@ -279,18 +279,13 @@ impl Scenario {
                 text, source,
             )?))));
         }
-        let fw = Fairway::load(&self.base_dir.join(path)).map_err(|e| {
-            if e.field.is_empty() && e.problem.starts_with("cannot be read") {
-                InputError::new(
-                    &self.source,
-                    "water.fairway",
-                    format!("'{path}' {}", e.problem),
-                    "give the path of a fairway file, relative to the scenario",
-                )
-            } else {
-                e
-            }
-        })?;
+        let fw = load_fairway(
+            &self.base_dir,
+            &self.source,
+            path,
+            "water.fairway",
+            "give the path of a fairway file, relative to the scenario",
+        )?;
         Ok(Some(Arc::new(FairwayWater::new(fw))))
     }
 
@@ -380,6 +375,25 @@ pub fn load_ship(
                 format!("'{name}' {}", e.problem.trim_start_matches("is ")),
                 "give a bundled name (`narrows ships` lists them) or a ship file path relative to the file",
             )
+        } else {
+            e
+        }
+    })
+}
+
+/// Load the fairway file `path`, relative to `base_dir` (the directory of the file `source`
+/// that names it in `field`): a file that cannot be read is that file's error, with `fix`; a
+/// bad fairway file keeps its own file and field.
+pub fn load_fairway(
+    base_dir: &Path,
+    source: &str,
+    path: &str,
+    field: &str,
+    fix: &str,
+) -> Result<Fairway, InputError> {
+    Fairway::load(&base_dir.join(path)).map_err(|e| {
+        if e.field.is_empty() && e.problem.starts_with("cannot be read") {
+            InputError::new(source, field, format!("'{path}' {}", e.problem), fix)
         } else {
             e
         }

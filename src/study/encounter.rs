@@ -18,11 +18,12 @@ use super::file::{Behaviour, ChannelSpec, EncounterKind, StudySource};
 use super::sampling::{pick, run_rng};
 use crate::error::InputError;
 use crate::fairway::route::{self, Cost};
+use crate::helm::Helm;
 use crate::helm::route::{RouteFollower, RouteParams};
 use crate::helm::script::{Order, Scripted};
-use crate::helm::{Helm, neutral_rudder};
 use crate::record::mcap::Recorder;
-use crate::ship::{ModelOptions, Ship, Vessel, Water};
+use crate::ship::{ModelOptions, Ship, Vessel};
+use crate::traffic::{NotUnderway, underway};
 use crate::units::{kn_to_ms, rad};
 use crate::water::{FairwayWater, StraightChannel, Waterway};
 use crate::world::World;
@@ -96,19 +97,13 @@ impl Study {
         }
         let fairway = match &f.channel {
             ChannelSpec::Fairway { file, from, to } => {
-                let fw =
-                    crate::fairway::Fairway::load(&source.base_dir.join(file)).map_err(|e| {
-                        if e.field.is_empty() && e.problem.starts_with("cannot be read") {
-                            InputError::new(
-                                src,
-                                "channel.file",
-                                format!("'{file}' {}", e.problem),
-                                "give the path of a fairway file, relative to the study file",
-                            )
-                        } else {
-                            e
-                        }
-                    })?;
+                let fw = crate::scenario::load_fairway(
+                    &source.base_dir,
+                    src,
+                    file,
+                    "channel.file",
+                    "give the path of a fairway file, relative to the study file",
+                )?;
                 let node = |id: &str, field: &str| fw.node_or_error(id, src, field).map(|_| ());
                 node(from, "channel.from")?;
                 node(to, "channel.to")?;
@@ -192,7 +187,7 @@ impl Study {
             }),
             _ => Waterway::Open { depth_m: d.depth_m },
         };
-        let tracks = self.tracks(d, ships)?;
+        let [track_a, track_b] = self.tracks(d, ships)?;
         let options = ModelOptions {
             validity: f.study.validity_policy,
             shallow_factors: Default::default(),
@@ -202,14 +197,13 @@ impl Study {
         let behaviours = [helm_pair.a, helm_pair.b];
         let mut vessels = Vec::with_capacity(2);
         let mut helms = Vec::with_capacity(2);
-        for k in 0..2 {
+        for (k, (track, start)) in [track_a, track_b].into_iter().enumerate() {
             let name = ["A", "B"][k];
-            let (track, start) = &tracks[k];
             let (v, neutral) = place(
                 name,
                 &ships[k],
                 &waterway,
-                *start,
+                start,
                 kn_to_ms(d.speed_kn[k]),
                 options,
             )?;
@@ -220,7 +214,7 @@ impl Study {
                 ships[k].draught,
             ));
             let mut follower = RouteFollower::new(
-                Arc::new(track.clone()),
+                Arc::new(track),
                 params,
                 &v,
                 kn_to_ms(d.speed_kn[k]),
@@ -329,12 +323,11 @@ impl Study {
         let f = self.file();
         let steps = (f.study.duration_s / f.study.dt_s).round() as u64;
         let mut m = Measure::new(&world);
-        let mut status = (Status::Completed, String::new());
-        if let Some(r) = recorder.as_deref_mut()
-            && let Err(e) = r.observe(&world)
-        {
-            status = (Status::Diverged, format!("recording: {e}"));
-        }
+        let mut record = |w: &World| match recorder.as_deref_mut().map(|r| r.observe(w)) {
+            Some(Err(e)) => (Status::Diverged, format!("recording: {e}")),
+            _ => (Status::Completed, String::new()),
+        };
+        let mut status = record(&world);
         for _ in 0..steps {
             let over = world.stranded.iter().all(|s| *s) || world.helms.iter().any(|h| h.arrived());
             if status.0 != Status::Completed || over {
@@ -345,11 +338,7 @@ impl Study {
                 break;
             }
             m.observe(&world);
-            if let Some(r) = recorder.as_deref_mut()
-                && let Err(e) = r.observe(&world)
-            {
-                status = (Status::Diverged, format!("recording: {e}"));
-            }
+            status = record(&world);
         }
         m.finish(&world, status)
     }
@@ -363,8 +352,8 @@ fn starboard(p: [f64; 2], psi: f64, offset: f64) -> [f64; 2] {
     [p[0] - offset * psi.sin(), p[1] + offset * psi.cos()]
 }
 
-/// A ship at `start` (north, east, heading) sailing at `speed` m/s on the engine that holds it
-/// there, its rudder at the angle that keeps it straight; and that angle.
+/// A ship at `start` (north, east, heading) sailing straight at `speed` m/s
+/// ([`crate::traffic::underway`]), checked against its water; and its neutral rudder angle.
 fn place(
     name: &str,
     ship: &Arc<Ship>,
@@ -387,26 +376,13 @@ fn place(
             ship.name, start[0], start[1]
         ));
     }
-    let mut v = Vessel::new(name.to_string(), ship.clone(), local.depth_m, options);
-    v.set_water(Water {
-        depth: local.depth_m,
-        section: local.section,
-        other_ships_area_m2: 0.0,
-    });
-    v.set_reference_speed(speed.max(0.5));
-    v.state = [start[0], start[1], start[2], speed, 0.0, 0.0];
-    let n = v.self_propulsion_rps(speed).ok_or_else(|| {
-        format!(
+    underway(name.to_string(), ship, &local, start, speed, options).map_err(|e| match e {
+        NotUnderway::Speed => format!(
             "{name} ({}) cannot hold {:.2} kn in {:.2} m of water within its max rpm",
             ship.name,
             crate::units::ms_to_kn(speed),
             local.depth_m
-        )
-    })?;
-    v.rps = n;
-    v.rps_order = n;
-    let neutral = neutral_rudder(&v)?;
-    v.rudder = neutral;
-    v.rudder_order = neutral;
-    Ok((v, neutral))
+        ),
+        NotUnderway::Straight(why) => why,
+    })
 }

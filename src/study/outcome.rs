@@ -111,8 +111,7 @@ pub(super) struct Measure {
 
 impl Measure {
     pub(super) fn new(w: &World) -> Measure {
-        let hulls = hulls(w);
-        let c = cpa(&Motion::of_hull(&hulls[0]), &Motion::of_hull(&hulls[1]));
+        let c = cpa(&Motion::of_hull(&w.hulls[0]), &Motion::of_hull(&w.hulls[1]));
         let mut m = Measure {
             min_separation_m: f64::INFINITY,
             min_distance_m: f64::INFINITY,
@@ -140,7 +139,9 @@ impl Measure {
             self.max_sinkage_m[k] = self.max_sinkage_m[k].max(w.vessels[k].sensed.squat.sinkage_m);
             self.min_ukc_m[k] = self.min_ukc_m[k].min(f.ukc_m);
         }
-        let [a, b] = hulls(w);
+        // The world's hulls, placed where the vessels are by the step's events stage (and by
+        // World::new before the first step): what its contact test saw.
+        let (a, b) = (&w.hulls[0], &w.hulls[1]);
         let d = ((b.x - a.x).powi(2) + (b.y - a.y).powi(2)).sqrt();
         if d < self.min_distance_m {
             self.min_distance_m = d;
@@ -148,8 +149,8 @@ impl Measure {
         }
         // The outlines are at least this far apart: only nearer than the least so far is
         // the exact distance worth its GJK.
-        if d - contact::half_diagonal(&a) - contact::half_diagonal(&b) < self.min_separation_m {
-            self.min_separation_m = self.min_separation_m.min(contact::distance(&a, &b));
+        if d - contact::half_diagonal(a) - contact::half_diagonal(b) < self.min_separation_m {
+            self.min_separation_m = self.min_separation_m.min(contact::distance(a, b));
         }
     }
 
@@ -194,22 +195,4 @@ impl Measure {
         }
         o
     }
-}
-
-/// The two ships' hulls now: the world keeps them placed after each step's events.
-fn hulls(w: &World) -> [crate::interaction::ship_ship::Hull; 2] {
-    let hull = |k: usize| {
-        let v = &w.vessels[k];
-        crate::interaction::ship_ship::Hull::new(
-            v.state[0],
-            v.state[1],
-            v.state[2],
-            v.speed(),
-            v.ship.lpp,
-            v.ship.beam,
-            v.ship.draught,
-            w.felt[k].local.depth_m,
-        )
-    };
-    [hull(0), hull(1)]
 }

@@ -31,6 +31,14 @@ pub const META_SOURCE: &str = "narrows.study_source";
 pub const META_RUNS: &str = "narrows.runs";
 pub const META_SHARD: &str = "narrows.shard";
 
+/// The value of `key` in a Parquet file's key-value metadata (empty if it is not there).
+pub fn meta_value(kv: &[(String, String)], key: &str) -> String {
+    kv.iter()
+        .find(|(k, _)| k == key)
+        .map(|(_, v)| v.clone())
+        .unwrap_or_default()
+}
+
 /// The Parquet file of shard `s` under a study's output directory.
 pub fn shard_path(dir: &Path, s: Shard) -> PathBuf {
     dir.join("shards")
@@ -102,11 +110,7 @@ pub fn run_shard(
                 "remove the file, and run the shard again",
             )
         })?;
-        let text = kv
-            .iter()
-            .find(|(k, _)| k == META_STUDY)
-            .map(|(_, v)| v.as_str());
-        if text != Some(study.source.text.as_str()) {
+        if meta_value(&kv, META_STUDY) != study.source.text {
             return Err(InputError::new(
                 path.display().to_string(),
                 META_STUDY,
@@ -219,11 +223,10 @@ pub fn merge(dir: &Path) -> Result<Merged, InputError> {
                 "run that shard again (remove the file)",
             )
         })?;
-        let get = |k: &str| kv.iter().find(|(key, _)| key == k).map(|(_, v)| v.clone());
         let this = (
-            get(META_STUDY).unwrap_or_default(),
-            get(META_SOURCE).unwrap_or_default(),
-            get(META_RUNS).unwrap_or_default(),
+            meta_value(&kv, META_STUDY),
+            meta_value(&kv, META_SOURCE),
+            meta_value(&kv, META_RUNS),
         );
         match &study {
             None => study = Some(this),

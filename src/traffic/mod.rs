@@ -215,6 +215,44 @@ pub fn track_from(t: &Track, along_m: f64, turn_probe_m: f64) -> Track {
         .with_spans(t.spans.clone())
 }
 
+/// Why a vessel cannot be put under way ([`underway`]).
+#[derive(Debug, Clone, PartialEq)]
+pub enum NotUnderway {
+    /// No rpm within the engine's limit holds the speed in this water.
+    Speed,
+    /// No rudder angle within its limit keeps it straight (the reason).
+    Straight(String),
+}
+
+/// A vessel of `ship` at `pose` (north, east, heading) in water `local`, sailing straight at
+/// `speed` m/s: the engine at the rpm that holds that speed there, the rudder at the angle
+/// that keeps it straight; with that neutral angle, rad. How a traffic's ship enters, and
+/// how a study's ships start.
+pub fn underway(
+    name: String,
+    ship: &Arc<Ship>,
+    local: &crate::water::Local,
+    pose: [f64; 3],
+    speed: f64,
+    options: ModelOptions,
+) -> Result<(Vessel, f64), NotUnderway> {
+    let mut v = Vessel::new(name, ship.clone(), local.depth_m, options);
+    v.set_water(Water {
+        depth: local.depth_m,
+        section: local.section,
+        other_ships_area_m2: 0.0,
+    });
+    v.set_reference_speed(speed.max(0.5));
+    v.state = [pose[0], pose[1], pose[2], speed, 0.0, 0.0];
+    let n = v.self_propulsion_rps(speed).ok_or(NotUnderway::Speed)?;
+    v.rps = n;
+    v.rps_order = n;
+    let neutral = neutral_rudder(&v).map_err(NotUnderway::Straight)?;
+    v.rudder = neutral;
+    v.rudder_order = neutral;
+    Ok((v, neutral))
+}
+
 impl Traffic {
     /// A traffic run: the routes of every stream to every destination are found (an error
     /// names the stream when one cannot be reached), and the arrivals drawn.
@@ -386,21 +424,16 @@ impl Traffic {
             ));
         }
         let u0 = entry.service_speed_m_s.min(track.speed_limit_m_s[0]);
-        let mut v = Vessel::new(
+        let (v, neutral) = underway(
             name.clone(),
-            ship.clone(),
-            local.depth_m,
+            ship,
+            &local,
+            [p[0], p[1], psi],
+            u0,
             self.setup.options,
-        );
-        v.set_water(Water {
-            depth: local.depth_m,
-            section: local.section,
-            other_ships_area_m2: 0.0,
-        });
-        v.set_reference_speed(u0.max(0.5));
-        v.state = [p[0], p[1], psi, u0, 0.0, 0.0];
-        let n = v.self_propulsion_rps(u0).ok_or_else(|| {
-            InputError::new(
+        )
+        .map_err(|e| match e {
+            NotUnderway::Speed => InputError::new(
                 &self.setup.source,
                 field(),
                 format!(
@@ -408,20 +441,14 @@ impl Traffic {
                     ship.name
                 ),
                 "give the fleet entry a lower speed_kn",
-            )
-        })?;
-        v.rps = n;
-        v.rps_order = n;
-        let neutral = neutral_rudder(&v).map_err(|e| {
-            InputError::new(
+            ),
+            NotUnderway::Straight(e) => InputError::new(
                 &self.setup.source,
                 field(),
                 e,
                 "give the fleet entry a speed its rudder can hold straight",
-            )
+            ),
         })?;
-        v.rudder = neutral;
-        v.rudder_order = neutral;
         let helm = Helm::Route(RouteFollower::new(
             track,
             params.clone(),
