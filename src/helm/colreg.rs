@@ -60,8 +60,11 @@ pub struct AvoidanceSpec {
     pub starboard_offset_b: f64,
     /// The least water kept between the hull and the starboard bank's toe, own beams.
     pub bank_clearance_b: f64,
-    /// How fast the offset is taken up and given back, m/s across the lane.
+    /// How fast the offset is taken up and given back, m/s across the lane, at most.
     pub offset_rate_m_s: f64,
+    /// The course alteration a move is sailed at, deg: the offset is taken up at no more than
+    /// the speed times its sine, a rate the ship follows ([`Avoider::orders`]).
+    pub move_angle_deg: f64,
     /// The speed of a give-way vessel, a fraction of its service speed.
     pub give_way_speed: f64,
     /// The move is held this long after the CPA, s.
@@ -91,6 +94,7 @@ impl Default for AvoidanceSpec {
             starboard_offset_b: 3.0,
             bank_clearance_b: 0.5,
             offset_rate_m_s: 1.5,
+            move_angle_deg: MOVE_ANGLE_DEG,
             give_way_speed: 0.5,
             clear_s: 30.0,
             safe_ukc_t: 0.1,
@@ -100,6 +104,12 @@ impl Default for AvoidanceSpec {
         }
     }
 }
+
+/// Choice: a lateral move is sailed at 7 deg off the lane's course. The offset's rate is then
+/// 0.12 V (0.5 m/s at 8 kn), which a ship on the heading keeper follows within a few metres;
+/// at the 1.5 m/s of the rate's cap alone a ship at 8 kn was asked for 20 deg, lagged its
+/// offset by tens of metres, and the move it had not yet made was asked for again.
+pub const MOVE_ANGLE_DEG: f64 = 7.0;
 
 /// The least speed the safe speed asks for, m/s: steerage way (2 kn).
 pub const STEERAGE_M_S: f64 = 1.028_9;
@@ -155,6 +165,8 @@ pub struct Avoidance {
     pub max_offset_m: f64,
     pub bank_clearance_m: f64,
     pub offset_rate_m_s: f64,
+    /// sin of [`AvoidanceSpec::move_angle_deg`].
+    pub move_sin: f64,
     pub give_way_speed: f64,
     pub clear_s: f64,
     /// Net under-keel clearance kept by the safe speed, m (0: off).
@@ -188,6 +200,7 @@ impl Avoidance {
             max_offset_m: spec.starboard_offset_b * beam,
             bank_clearance_m: spec.bank_clearance_b * beam,
             offset_rate_m_s: spec.offset_rate_m_s,
+            move_sin: spec.move_angle_deg.to_radians().sin(),
             give_way_speed: spec.give_way_speed,
             clear_s: spec.clear_s,
             safe_ukc_m: spec.safe_ukc_t * draught,
@@ -203,8 +216,27 @@ impl Avoidance {
 pub struct Orders {
     /// The lane's offset to starboard to steer along, m.
     pub offset_m: f64,
-    /// A cap on the speed, m/s, while giving way.
+    /// How fast that offset moves this step, m/s (positive: to starboard), for the course's
+    /// feed-forward.
+    pub offset_rate_m_s: f64,
+    /// A cap on the speed, m/s, while giving way, or for a move the room cuts short.
     pub speed_cap_m_s: Option<f64>,
+}
+
+/// The ship an avoider steers, as it is this step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Own {
+    pub beam_m: f64,
+    /// Where it is across its lane, m (positive: to starboard): its last cross-track error
+    /// (counted between the lane and the offset ordered, [`Avoider::orders`]).
+    pub cross_track_m: f64,
+    /// Its speed through the water, m/s.
+    pub speed_m_s: f64,
+    /// Its service speed, m/s.
+    pub service_m_s: f64,
+    /// The least lateral distance to a ship alongside on each side, [port, starboard], m
+    /// ([`crate::world::Felt::alongside_m`]).
+    pub alongside_m: [f64; 2],
 }
 
 /// A helmsman's avoidance state, from step to step.
@@ -228,12 +260,16 @@ impl Avoider {
         self.target_m < 0.0
     }
 
-    /// Take up `by` m more of move, to starboard (positive) or port, within the most allowed.
-    fn move_by(&mut self, by: f64, a: &Avoidance) {
+    /// Take up `by` m more of move, to starboard (positive) or port, from where the ship is
+    /// across its lane (`at_m`), within the most allowed. The CPA it lacks is the CPA of the
+    /// ship where it is, so the move is counted from there, not from the offset ordered: a
+    /// ship lagging its order would otherwise be asked for the same metres again every step,
+    /// and its target would ratchet to the limit.
+    fn move_by(&mut self, by: f64, at_m: f64, a: &Avoidance) {
         if by > 0.0 {
-            self.target_m = self.target_m.max(self.offset_m + by).min(a.max_offset_m);
+            self.target_m = self.target_m.max(at_m + by).min(a.max_offset_m);
         } else if by < 0.0 {
-            self.target_m = self.target_m.min(self.offset_m + by).max(-a.max_offset_m);
+            self.target_m = self.target_m.min(at_m + by).max(-a.max_offset_m);
         }
     }
 
@@ -242,20 +278,31 @@ impl Avoider {
         self.current.map(|c| c.0)
     }
 
-    /// This step's orders, at time `now_s`, for a vessel of `beam` m in `local` water seeing
-    /// `seen`, with service speed `service_m_s`; a new decision goes to `decisions`.
+    /// This step's orders, at time `now_s`, for `own` ship in `local` water seeing `seen`; a
+    /// new decision goes to `decisions`.
+    ///
+    /// The move is a lateral trajectory the ship can follow: the offset goes toward its target
+    /// at the speed times the sine of the move's angle (at most the rate's cap), and the
+    /// target is held within the room to the bank's clearance measured from where the ship
+    /// is, on the side it moves to, checked every step (a narrower reach ahead gives it back).
     #[allow(clippy::too_many_arguments)]
     pub fn orders(
         &mut self,
         a: &Avoidance,
         seen: Option<Seen>,
         local: &Local,
-        beam: f64,
-        service_m_s: f64,
+        own: &Own,
         now_s: f64,
         dt: f64,
         decisions: &mut Vec<Decision>,
     ) -> Orders {
+        let beam = own.beam_m;
+        // Where the ship is across its lane, between the lane and the offset ordered: a ship
+        // lagging its move counts from where it has got to, one carried beyond it (in a turn,
+        // or swinging about its lane) from the offset, not from the swing.
+        let at = own
+            .cross_track_m
+            .clamp(self.offset_m.min(0.0), self.offset_m.max(0.0));
         // The room on each side: the toe less half the beam and the clearance.
         let room = |side: Side| {
             local
@@ -266,9 +313,17 @@ impl Avoider {
                 .map(|b| b.distance_to_toe_m - 0.5 * beam - a.bank_clearance_m)
                 .fold(f64::INFINITY, f64::min)
         };
+        // A move to the side of a threat met head-on, given way to or passed close: when it
+        // is over.
+        let mut side_move = None;
         if let Some(s) = seen {
             let t = s.threat;
             let until = now_s + t.cpa.tcpa_s.max(0.0) + a.clear_s;
+            if matches!(t.role, Role::HeadOn | Role::GiveWay)
+                || (t.role == Role::None && !self.overtaking())
+            {
+                side_move = Some(until);
+            }
             let lacking = a.threat.passing_distance_m + beam - t.cpa.dcpa_m;
             // Overtaking in the same lane, the move to port that passes at the passing
             // distance (plus the lag's beam).
@@ -280,7 +335,7 @@ impl Avoider {
                 // nothing).
                 Role::HeadOn | Role::GiveWay => {
                     let share = if t.role == Role::HeadOn { 0.5 } else { 1.0 };
-                    self.move_by(share * lacking, a);
+                    self.move_by(share * lacking, at, a);
                     self.hold_until_s = self.hold_until_s.max(until);
                     if t.role == Role::GiveWay {
                         self.slow_until_s = self.slow_until_s.max(until);
@@ -290,7 +345,7 @@ impl Avoider {
                 // being overtaken on this ship's starboard side.
                 Role::None if !self.overtaking() => {
                     let away = if t.to_starboard { -1.0 } else { 1.0 };
-                    self.move_by(away * lacking, a);
+                    self.move_by(away * lacking, at, a);
                     self.hold_until_s = self.hold_until_s.max(until);
                 }
                 // Overtaking where the reach has room to port for the passing distance and an
@@ -298,8 +353,7 @@ impl Avoider {
                 // agreement (rule 9(e), the signals of rule 34(c)), on the other's port side,
                 // held until it is passed (about as long again as it takes to come up).
                 Role::Overtaking
-                    if room(Side::Port)
-                        >= abreast + a.threat.passing_distance_m + self.offset_m =>
+                    if room(Side::Port) - at >= abreast + a.threat.passing_distance_m =>
                 {
                     self.target_m = -abreast;
                     // Passed when it has come up the range and two of its lengths more (a
@@ -314,7 +368,7 @@ impl Avoider {
                 // overtaking by agreement): agree (rule 34(c)(ii)) and make room to starboard
                 // (rule 9(e)(i)), half of what the pass lacks of the passing distance.
                 Role::Overtaken if s.other_overtaking => {
-                    self.move_by(0.5 * lacking, a);
+                    self.move_by(0.5 * lacking, at, a);
                     self.hold_until_s = self.hold_until_s.max(until);
                     rule = "rule 9(e)(i), 34(c)(ii)";
                 }
@@ -341,24 +395,52 @@ impl Avoider {
                     ),
                 });
             }
-        } else if now_s >= self.hold_until_s && now_s >= self.slow_until_s {
+        } else if now_s >= self.hold_until_s.max(self.slow_until_s) {
             self.current = None;
         }
         if now_s >= self.hold_until_s {
             self.target_m = 0.0;
         }
-        // Never beyond the room on the side moved to, and back from it where the room has
-        // shrunk (a narrower leg ahead, or the ship carried past its move): the move is given
-        // back to what leaves the clearance, though not beyond the lane.
+        // Not given back toward a ship still alongside within the move and the passing
+        // distance (a ship overtaken, or met, and not yet a length clear): a hold timed at
+        // the decision runs out early where the ships slow while they pass.
+        let pd = a.threat.passing_distance_m;
+        let toward_starboard = self.offset_m < 0.0 && self.target_m > self.offset_m;
+        let toward_port = self.offset_m > 0.0 && self.target_m < self.offset_m;
+        if (toward_starboard && own.alongside_m[1] < pd - self.offset_m)
+            || (toward_port && own.alongside_m[0] < pd + self.offset_m)
+        {
+            self.target_m = self.offset_m;
+        }
+        // Never beyond the room on the side moved to, from where the ship is, and back from
+        // it where the room has shrunk (a narrower leg ahead, or the ship carried past its
+        // move): the move is given back to what leaves the clearance, though not beyond the
+        // lane.
         let target = self
             .target_m
-            .min((self.offset_m.max(0.0) + room(Side::Starboard)).max(0.0))
-            .max((self.offset_m.min(0.0) - room(Side::Port)).min(0.0));
-        let step = a.offset_rate_m_s * dt;
-        self.offset_m += (target - self.offset_m).clamp(-step, step);
+            .min((at.max(0.0) + room(Side::Starboard)).max(0.0))
+            .max((at.min(0.0) - room(Side::Port)).min(0.0));
+        // Speed by plan (rule 8(e), 6(b)): a move the room cuts short by more than a metre is
+        // made at the give-way speed, until the threat is past. Choice: no stop. Stopping
+        // (astern) where the CPA after the move the room allows is inside a beam and a half
+        // was tried: with the CPA taken from the ships' yawing velocities, both ships of a
+        // meeting in the 160 m thesis channel stopped, lost steerage, and 17 % of the
+        // meetings ended on a bank.
+        if let Some(until) = side_move
+            && (self.target_m - target).abs() > 1.0
+        {
+            self.slow_until_s = self.slow_until_s.max(until);
+        }
+        let rate = a
+            .offset_rate_m_s
+            .min(a.move_sin * own.speed_m_s.max(STEERAGE_M_S));
+        let step = (target - self.offset_m).clamp(-rate * dt, rate * dt);
+        self.offset_m += step;
         Orders {
             offset_m: self.offset_m,
-            speed_cap_m_s: (now_s < self.slow_until_s).then_some(a.give_way_speed * service_m_s),
+            offset_rate_m_s: if dt > 0.0 { step / dt } else { 0.0 },
+            speed_cap_m_s: (now_s < self.slow_until_s)
+                .then_some(a.give_way_speed * own.service_m_s),
         }
     }
 }
@@ -366,6 +448,7 @@ impl Avoider {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::helm::threat::{Cpa, Threat};
     use crate::interaction::squat::Section;
     use crate::water::BankSeen;
 
@@ -391,6 +474,16 @@ mod tests {
         }
     }
 
+    fn own(cross_track_m: f64) -> Own {
+        Own {
+            beam_m: 26.0,
+            cross_track_m,
+            speed_m_s: 5.0,
+            service_m_s: 5.0,
+            alongside_m: [f64::INFINITY; 2],
+        }
+    }
+
     #[test]
     fn a_move_is_given_back_where_the_room_to_the_bank_shrinks_but_not_past_the_lane() {
         let a = Avoidance::new(&AvoidanceSpec::default(), 120.0, 26.0, 8.7).unwrap();
@@ -402,15 +495,110 @@ mod tests {
         };
         let mut d = Vec::new();
         // 30 m from the toe, the room is 30 - 13 - 13 = 4 m: the move holds.
-        let o = av.orders(&a, None, &water(30.0), 26.0, 5.0, 0.0, 1.0, &mut d);
+        let o = av.orders(&a, None, &water(30.0), &own(40.0), 0.0, 1.0, &mut d);
         assert_eq!(o.offset_m, 40.0);
-        // 16 m from the toe it lacks 10 m: given back toward 30 m at the offset rate
-        // (1.5 m/s). In its lane with no room, it stays in its lane.
-        let o = av.orders(&a, None, &water(16.0), 26.0, 5.0, 1.0, 1.0, &mut d);
-        assert!((o.offset_m - 38.5).abs() < 1e-12, "{o:?}");
+        assert_eq!(o.offset_rate_m_s, 0.0);
+        // 16 m from the toe it lacks 10 m: given back toward 30 m at the move's rate,
+        // 5 m/s sin 7 deg (below the 1.5 m/s cap). In its lane with no room, it stays in
+        // its lane.
+        let o = av.orders(&a, None, &water(16.0), &own(40.0), 1.0, 1.0, &mut d);
+        let rate = 5.0 * MOVE_ANGLE_DEG.to_radians().sin();
+        assert!((o.offset_m - (40.0 - rate)).abs() < 1e-12, "{o:?}");
+        assert!((o.offset_rate_m_s + rate).abs() < 1e-12, "{o:?}");
         let mut lane = Avoider::default();
-        let o = lane.orders(&a, None, &water(10.0), 26.0, 5.0, 0.0, 1.0, &mut d);
+        let o = lane.orders(&a, None, &water(10.0), &own(0.0), 0.0, 1.0, &mut d);
         assert_eq!(o.offset_m, 0.0);
         assert!(d.is_empty());
+    }
+
+    fn head_on(dcpa_m: f64) -> Seen {
+        Seen {
+            threat: Threat {
+                cpa: Cpa {
+                    tcpa_s: 200.0,
+                    dcpa_m,
+                    range_m: 2000.0,
+                    relative_speed_m_s: 10.0,
+                },
+                role: Role::HeadOn,
+                in_domain: false,
+                to_starboard: false,
+            },
+            other_id: 1,
+            other_overtaking: false,
+        }
+    }
+
+    /// The move is counted from where the ship is: a ship that has not moved yet, asked
+    /// step after step for the same CPA, keeps the same target (no ratchet); as it moves and
+    /// the CPA opens by as much, the target holds; and if the other does nothing, it ends up
+    /// moving by all of what the CPA lacked.
+    #[test]
+    fn a_lagging_ship_is_not_asked_for_the_same_move_again() {
+        let a = Avoidance::new(&AvoidanceSpec::default(), 120.0, 26.0, 8.7).unwrap();
+        let mut av = Avoider::default();
+        let mut d = Vec::new();
+        // Lacks 3 B + B - 20 m = 84 m: head-on, half of it.
+        let wide = water(500.0);
+        for k in 0..50 {
+            av.orders(
+                &a,
+                Some(head_on(20.0)),
+                &wide,
+                &own(0.0),
+                k as f64,
+                1.0,
+                &mut d,
+            );
+            assert_eq!(av.target_m, 42.0);
+        }
+        assert_eq!(d.len(), 1);
+        // Moved 30 m, the CPA 30 m wider: half of the 54 m still lacking, from 30 m.
+        av.orders(
+            &a,
+            Some(head_on(50.0)),
+            &wide,
+            &own(30.0),
+            50.0,
+            1.0,
+            &mut d,
+        );
+        assert_eq!(av.target_m, 57.0);
+        // Converges on the whole 84 m where the other does not alter (capped at 3 B = 78 m).
+        let mut at = 30.0;
+        for k in 0..2000 {
+            av.orders(
+                &a,
+                Some(head_on(20.0 + at)),
+                &wide,
+                &own(at),
+                51.0 + k as f64,
+                1.0,
+                &mut d,
+            );
+            at += 0.05 * (av.target_m - at);
+        }
+        assert!((at - 78.0).abs() < 0.5, "{at}");
+        // Mirrored bank room: the target never passes the room from where the ship is.
+        // A ship swung 60 m off its lane (in a turn) with no move ordered counts from its
+        // lane: the same 42 m, not 60 m more.
+        let mut swung = Avoider::default();
+        swung.orders(&a, Some(head_on(20.0)), &wide, &own(60.0), 0.0, 1.0, &mut d);
+        assert_eq!(swung.target_m, 42.0);
+        // 60 m from the toe, the room is 60 - 13 - 13 = 34 m of the 42 m asked.
+        let mut near = Avoider::default();
+        for k in 0..200 {
+            let o = near.orders(
+                &a,
+                Some(head_on(20.0)),
+                &water(60.0),
+                &own(0.0),
+                k as f64,
+                1.0,
+                &mut d,
+            );
+            assert!(o.offset_m <= 34.0 + 1e-12, "{o:?}");
+        }
+        assert!((near.offset_m - 34.0).abs() < 1e-9);
     }
 }

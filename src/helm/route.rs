@@ -24,7 +24,9 @@ use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 
 use super::Behaviour;
-use super::colreg::{Avoidance, AvoidanceSpec, Avoider, crowd_speed_cap, safe_speed_cap};
+use super::colreg::{
+    Avoidance, AvoidanceSpec, Avoider, Own, STEERAGE_M_S, crowd_speed_cap, safe_speed_cap,
+};
 use super::decision::Decision;
 use super::los::{Los, Track};
 use super::pd::HeadingKeeper;
@@ -264,13 +266,20 @@ impl RouteFollower {
     pub fn orders(&mut self, v: &mut Vessel, felt: &Felt, dt: f64) {
         let p = &*self.params;
         let avoidance = p.avoidance.filter(|_| self.avoiding);
+        let speed_m_s = v.state[3].hypot(v.state[4]);
+        let own = Own {
+            beam_m: v.ship.beam,
+            cross_track_m: self.cross_track_m,
+            speed_m_s,
+            service_m_s: self.service_speed_m_s,
+            alongside_m: felt.alongside_m,
+        };
         let avoid = avoidance.map(|a| {
             self.avoider.orders(
                 &a,
                 felt.threat,
                 &felt.local,
-                v.ship.beam,
-                self.service_speed_m_s,
+                &own,
                 v.time,
                 dt,
                 &mut self.decisions,
@@ -305,8 +314,11 @@ impl RouteFollower {
         self.along_m = self.track.along_m(g.segment, g.to_go_m);
         self.cross_track_m = g.cross_track_m;
         self.arrived |= g.arrived;
+        // The lateral move's feed-forward: the course that sails the offset's rate.
+        let sideways = avoid.map_or(0.0, |o| o.offset_rate_m_s);
+        let course = g.course + sideways.atan2(speed_m_s.max(STEERAGE_M_S));
         let keeper = HeadingKeeper {
-            heading: g.course,
+            heading: course,
             kp: p.kp,
             kd_s: p.kd_s,
             neutral: self.neutral,
@@ -320,8 +332,7 @@ impl RouteFollower {
         }
         v.rudder_order = match (self.turning, p.turn) {
             (Some((side, _)), Some(plan)) => {
-                let speed = v.state[3].hypot(v.state[4]);
-                plan.rudder_order(side, speed, r, self.neutral, p.kd_s, v.ship.rudder.max)
+                plan.rudder_order(side, speed_m_s, r, self.neutral, p.kd_s, v.ship.rudder.max)
             }
             _ => keeper.rudder_order(psi, r, v.ship.rudder.max),
         };

@@ -29,7 +29,8 @@
 //! horizon_s = 300.0                # a CPA further ahead is not acted on yet
 //! starboard_offset_b = 3.0         # the most it moves to starboard of its lane, own beams
 //! bank_clearance_b = 0.5           # water kept to the starboard bank's toe, own beams
-//! offset_rate_m_s = 1.5            # how fast the offset is taken up and given back
+//! offset_rate_m_s = 1.5            # the most the offset is taken up or given back, m/s
+//! move_angle_deg = 7.0             # ... sailed at this angle off the lane (rate V sin angle)
 //! give_way_speed = 0.5             # a give-way vessel's speed, share of its service speed
 //! clear_s = 30.0                   # the move is held this long after the CPA
 //! safe_ukc_t = 0.1                 # safe speed: net UKC kept below Barrass's squat, draughts (0: off)
@@ -118,9 +119,16 @@ fn check_avoidance(c: &Checker, field: &str, a: &AvoidanceSpec) -> Result<(), In
         ("passing_distance_b", a.passing_distance_b),
         ("horizon_s", a.horizon_s),
         ("offset_rate_m_s", a.offset_rate_m_s),
+        ("move_angle_deg", a.move_angle_deg),
     ] {
         c.positive(&format!("{field}.{k}"), v)?;
     }
+    c.within(
+        &format!("{field}.move_angle_deg"),
+        a.move_angle_deg,
+        0.0,
+        45.0,
+    )?;
     for (k, v) in [
         ("starboard_offset_b", a.starboard_offset_b),
         ("bank_clearance_b", a.bank_clearance_b),

@@ -87,6 +87,10 @@ pub struct Felt {
     pub threat: Option<crate::helm::threat::Seen>,
     /// Other ships within the helmsman's crowd range ([`crate::helm::colreg::crowd_speed_cap`]).
     pub crowd: u32,
+    /// The least lateral distance, midship to midship, to a ship alongside on each side
+    /// [port, starboard], m (infinite: none; [`pairs::alongside_of`]): a move is not given
+    /// back toward a ship still there ([`crate::helm::colreg`]).
+    pub alongside_m: [f64; 2],
 }
 
 impl Felt {
@@ -101,6 +105,7 @@ impl Felt {
             ahead: None,
             threat: None,
             crowd: 0,
+            alongside_m: [f64::INFINITY; 2],
         }
     }
 }

@@ -47,6 +47,19 @@ pub fn ahead_of(own: &ship_ship::Hull, other: &ship_ship::Hull) -> Option<Ahead>
     })
 }
 
+/// Where `other` is alongside `own`: its side of `own`'s centreline (0 port, 1 starboard) and
+/// its lateral distance, midship to midship, m; none unless the two overlap along `own`'s
+/// heading with a length of `own` to spare (its midship within half the two lengths and one
+/// length of `own`'s more, ahead or astern): a ship `own` is passing, or has just passed.
+pub fn alongside_of(own: &ship_ship::Hull, other: &ship_ship::Hull) -> Option<(usize, f64)> {
+    let (s, c) = (own.sin_psi, own.cos_psi);
+    let (dx, dy) = (other.x - own.x, other.y - own.y);
+    let along = dx * c + dy * s;
+    let lateral = -dx * s + dy * c;
+    (along.abs() < 0.5 * (own.lpp + other.lpp) + own.lpp)
+        .then_some((usize::from(lateral > 0.0), lateral.abs()))
+}
+
 /// What one pair does to its two vessels: the section each adds to the other's blockage, and
 /// the ship-to-ship forces.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -137,6 +150,9 @@ impl World {
                         id: ids[other],
                         ..a
                     });
+                }
+                if let Some((side, lateral)) = alongside_of(&hulls[k], &hulls[other]) {
+                    f.alongside_m[side] = f.alongside_m[side].min(lateral);
                 }
                 if let Some(p) = params
                     && p.crowd_range_m > 0.0
