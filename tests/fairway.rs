@@ -240,6 +240,15 @@ fn t_junction_and_depth_step() {
     // the 200 m width).
     let t = shortest(&f, "s", "n", Cost::Distance).unwrap().track(&f);
     assert!((t[0][1] - 50.0).abs() < 1e-9, "{t:?}");
+    // A ship's own lane keeps a beam of water between its hull and the starboard edge: a 30 m
+    // ship's lane in the 200 m leg is at most 100 - 45 = 55 m off (the quarter width, 50 m,
+    // holds); a 40 m ship's, 40 m; one wider than the leg allows, on the centre line, never
+    // to port of it.
+    let route = shortest(&f, "s", "n", Cost::Distance).unwrap();
+    for (beam, off) in [(30.0, 50.0), (40.0, 40.0), (80.0, 0.0)] {
+        let t = route.clone().for_beam(&f, beam).track(&f);
+        assert!((t[0][1] - off).abs() < 1e-9, "{beam}: {t:?}");
+    }
 }
 
 /// A destination that cannot be reached, and one-way legs.

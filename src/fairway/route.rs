@@ -50,6 +50,11 @@ fn leg_cost(f: &Fairway, i: usize, cost: Cost) -> f64 {
     }
 }
 
+/// The water a ship's lane keeps between its hull and the bottom edge on its starboard side,
+/// own beams ([`Route::for_beam`]). A choice, from PIANC WG121 (2014)'s bank clearance of
+/// 0.5-1.5 B: one beam.
+pub const LANE_BANK_CLEARANCE_B: f64 = 1.0;
+
 /// The lane offset of a leg (see the module's choice).
 pub fn lane_offset_m(f: &Fairway, leg: usize) -> f64 {
     let l = &f.legs[leg];
@@ -118,6 +123,21 @@ pub fn shortest(f: &Fairway, from: &str, to: &str, cost: Cost) -> Result<Route, 
 }
 
 impl Route {
+    /// The route as a ship of `beam_m` sails it: on a two-way leg with the default lane, the
+    /// lane comes in from a quarter of the width to what leaves [`LANE_BANK_CLEARANCE_B`]
+    /// beams between its hull and the starboard edge, never past the centre line (a 26 m
+    /// ship in a 90 m berth approach steers 6 m to starboard of the middle, not 22.5 m).
+    pub fn for_beam(mut self, f: &Fairway, beam_m: f64) -> Route {
+        for r in &mut self.legs {
+            if f.legs[r.leg].lane_offset_m.is_none() {
+                let most =
+                    0.5 * f.legs[r.leg].bottom_width_m - (0.5 + LANE_BANK_CLEARANCE_B) * beam_m;
+                r.lane_offset_m = r.lane_offset_m.min(most.max(0.0));
+            }
+        }
+        self
+    }
+
     /// The route's track as points [north, east]: each leg's centreline in the direction
     /// sailed, offset to starboard by its lane offset (see [`Route::track_legs`]).
     pub fn track(&self, f: &Fairway) -> Vec<[f64; 2]> {

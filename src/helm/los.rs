@@ -14,10 +14,17 @@
 //! a circle of radius R_turn leaves the old line to arrive tangent to the new one. The route
 //! ends (arrival) when the last point is within R, or passed.
 //!
-//! Choices (studies.md section 5 gives the ranges): Delta = 2 L, R = 2 L and R_turn = 3 L (a
+//! Choices (the ranges of traffic studies): Delta = 2 L, R = 2 L and R_turn = 3 L (a
 //! tactical diameter of 6 L, a moderate-rudder turn in shallow water) by default. The
-//! desired course is ordered as the heading (no crab-angle compensation: the cross-track term
-//! takes out a steady drift, as it is a proportional feedback on e).
+//! desired course is ordered as the heading. A steady side force (bank suction, a hull's
+//! asymmetry, a passing ship) and the crab angle it sails at would leave a standing error
+//! under the proportional law alone; the integral LOS of Borhaug, Pavlov and Pettersen (2008,
+//! "Integral LOS control for path following of underactuated marine surface vessels in the
+//! presence of constant ocean currents", IEEE CDC) takes it out:
+//!
+//!   chi_d = alpha_k - atan((e + kappa y) / Delta),    dy/dt = U Delta e / (Delta^2 + (e + kappa y)^2)
+//!
+//! ([`Los::integrate`]; kappa 0 is the plain law).
 
 use crate::units::wrap_pi;
 
@@ -202,6 +209,8 @@ pub struct Los {
     pub acceptance_m: f64,
     /// Turning radius for the wheel-over distance, m.
     pub turn_radius_m: f64,
+    /// The integral gain kappa (0: plain lookahead LOS).
+    pub integral: f64,
 }
 
 /// Where a vessel is relative to its track, and where to steer.
@@ -229,9 +238,30 @@ fn project(track: &Track, k: usize, p: [f64; 2]) -> (f64, f64, f64, f64) {
 }
 
 impl Los {
+    /// How the integral state `y` grows over `ds_m` metres sailed with `lane_error_m` off the
+    /// lane steered along (Borhaug et al. 2008): dy/ds = Delta e / (Delta^2 + (e + kappa y)^2),
+    /// which grows slowly where the error is large (far off the lane, or in a turn) and so
+    /// does not wind up.
+    pub fn integrate(&self, y_m: f64, lane_error_m: f64, ds_m: f64) -> f64 {
+        if self.integral <= 0.0 {
+            return 0.0;
+        }
+        let d = self.lookahead_m;
+        let q = lane_error_m + self.integral * y_m;
+        y_m + ds_m * d * lane_error_m / (d * d + q * q)
+    }
+
     /// Guidance from segment `segment` on (switching on as the segments are reached), along
-    /// the track moved `offset_m` to starboard (a helmsman making room: [`super::colreg`]).
-    pub fn guide(&self, track: &Track, mut segment: usize, p: [f64; 2], offset_m: f64) -> Guidance {
+    /// the track moved `offset_m` to starboard (a helmsman making room: [`super::colreg`]),
+    /// with the integral state `y_m` ([`Los::integrate`]).
+    pub fn guide(
+        &self,
+        track: &Track,
+        mut segment: usize,
+        p: [f64; 2],
+        offset_m: f64,
+        y_m: f64,
+    ) -> Guidance {
         let last = track.segments() - 1;
         loop {
             let (s, e, len, alpha) = project(track, segment, p);
@@ -246,8 +276,9 @@ impl Los {
                 segment += 1;
                 continue;
             }
+            let q = e - offset_m + self.integral * y_m;
             return Guidance {
-                course: wrap_pi(alpha + (-(e - offset_m) / self.lookahead_m).atan()),
+                course: wrap_pi(alpha + (-q / self.lookahead_m).atan()),
                 cross_track_m: e,
                 to_go_m: (len - s).max(0.0),
                 segment,
@@ -276,20 +307,21 @@ mod tests {
             lookahead_m: 200.0,
             acceptance_m: 100.0,
             turn_radius_m: 0.0,
+            integral: 0.0,
         };
         let t = track();
-        let g = l.guide(&t, 0, [100.0, 0.0], 0.0);
+        let g = l.guide(&t, 0, [100.0, 0.0], 0.0, 0.0);
         assert_eq!((g.segment, g.course, g.cross_track_m), (0, 0.0, 0.0));
         assert!((g.to_go_m - 900.0).abs() < 1e-12);
         // 200 m to starboard (east) of a northbound track, lookahead 200 m: 45 deg to port.
-        let g = l.guide(&t, 0, [100.0, 200.0], 0.0);
+        let g = l.guide(&t, 0, [100.0, 200.0], 0.0, 0.0);
         assert!((g.cross_track_m - 200.0).abs() < 1e-12);
         assert!((g.course + std::f64::consts::FRAC_PI_4).abs() < 1e-12);
         // Mirror: to port, steer to starboard by the same angle.
-        let m = l.guide(&t, 0, [100.0, -200.0], 0.0);
+        let m = l.guide(&t, 0, [100.0, -200.0], 0.0, 0.0);
         assert!((m.course + g.course).abs() < 1e-12);
         // Far off, the course tends to straight at the track (90 deg).
-        let far = l.guide(&t, 0, [100.0, -1e7], 0.0);
+        let far = l.guide(&t, 0, [100.0, -1e7], 0.0, 0.0);
         assert!((far.course - FRAC_PI_2).abs() < 1e-4);
     }
 
@@ -299,20 +331,21 @@ mod tests {
             lookahead_m: 200.0,
             acceptance_m: 100.0,
             turn_radius_m: 0.0,
+            integral: 0.0,
         };
         let t = track();
-        assert_eq!(l.guide(&t, 0, [890.0, 0.0], 0.0).segment, 0);
-        let g = l.guide(&t, 0, [910.0, 0.0], 0.0);
+        assert_eq!(l.guide(&t, 0, [890.0, 0.0], 0.0, 0.0).segment, 0);
+        let g = l.guide(&t, 0, [910.0, 0.0], 0.0, 0.0);
         assert_eq!(g.segment, 1);
         // On the eastbound leg, 90 m south of its line (to starboard of it): steer north of
         // east.
         assert!((g.cross_track_m - 90.0).abs() < 1e-9);
         assert!(g.course < FRAC_PI_2);
         // Past the end of segment 0 but outside the circle: switched all the same.
-        assert_eq!(l.guide(&t, 0, [1200.0, -300.0], 0.0).segment, 1);
+        assert_eq!(l.guide(&t, 0, [1200.0, -300.0], 0.0, 0.0).segment, 1);
         // The last point: arrived within R, not before.
-        assert!(!l.guide(&t, 1, [1000.0, 880.0], 0.0).arrived);
-        assert!(l.guide(&t, 1, [1000.0, 920.0], 0.0).arrived);
+        assert!(!l.guide(&t, 1, [1000.0, 880.0], 0.0, 0.0).arrived);
+        assert!(l.guide(&t, 1, [1000.0, 920.0], 0.0, 0.0).arrived);
         assert!((t.length_m() - 2000.0).abs() < 1e-12);
         // A 90 deg turn with a turning radius of 300 m: wheel over 300 tan(45 deg) = 300 m
         // before the waypoint.
@@ -320,8 +353,8 @@ mod tests {
             turn_radius_m: 300.0,
             ..l
         };
-        assert_eq!(w.guide(&t, 0, [690.0, 0.0], 0.0).segment, 0);
-        assert_eq!(w.guide(&t, 0, [710.0, 0.0], 0.0).segment, 1);
+        assert_eq!(w.guide(&t, 0, [690.0, 0.0], 0.0, 0.0).segment, 0);
+        assert_eq!(w.guide(&t, 0, [710.0, 0.0], 0.0, 0.0).segment, 1);
     }
 
     /// A bend is taken past a short join to the next lane, about the corner where the two
@@ -349,5 +382,45 @@ mod tests {
         assert!((mb.corner[1] + b.corner[1]).abs() < 1e-9);
         // After the last segment: no turn.
         assert_eq!(t.bend(2).turn_rad, 0.0);
+    }
+
+    /// A ship that crabs at a steady drift angle beta (a steady side force) and holds the
+    /// course ordered: the plain law leaves it Delta tan(beta) off the lane (its course
+    /// error then cancels the drift), the integral law takes the error out, and the
+    /// integral state ends where kappa y / Delta = tan(beta).
+    #[test]
+    fn the_integral_law_takes_out_the_standing_error_of_a_steady_drift() {
+        let t = Track::new(vec![[0.0, 0.0], [1e6, 0.0]], vec![5.0], 100.0);
+        let (u, dt, beta) = (5.0, 0.5, 2f64.to_radians());
+        let sail = |kappa: f64| {
+            let l = Los {
+                lookahead_m: 240.0,
+                acceptance_m: 240.0,
+                turn_radius_m: 0.0,
+                integral: kappa,
+            };
+            let (mut p, mut y) = ([0.0, 0.0], 0.0);
+            for _ in 0..20_000 {
+                let g = l.guide(&t, 0, p, 0.0, y);
+                y = l.integrate(y, g.cross_track_m, u * dt);
+                let cog = g.course + beta;
+                p = [p[0] + u * dt * cog.cos(), p[1] + u * dt * cog.sin()];
+            }
+            (l.guide(&t, 0, p, 0.0, y).cross_track_m, y)
+        };
+        let (plain, y0) = sail(0.0);
+        assert!((plain - 240.0 * beta.tan()).abs() < 1e-3, "{plain}");
+        assert_eq!(y0, 0.0);
+        let (integral, y) = sail(0.1);
+        assert!(integral.abs() < 1e-3, "{integral}");
+        assert!((0.1 * y / 240.0 - beta.tan()).abs() < 1e-4, "{y}");
+        // Mirrored drift, mirrored state.
+        let l = Los {
+            lookahead_m: 240.0,
+            acceptance_m: 240.0,
+            turn_radius_m: 0.0,
+            integral: 0.1,
+        };
+        assert_eq!(l.integrate(3.0, -5.0, 10.0), -l.integrate(-3.0, 5.0, 10.0));
     }
 }

@@ -57,6 +57,10 @@ pub struct RouteHelmSpec {
     /// Heading keeper's derivative gain, s.
     #[serde(default = "default_kd_s")]
     pub kd_s: f64,
+    /// Integral gain kappa of the integral line-of-sight guidance ([`super::los`]); 0, the
+    /// default, for the plain lookahead law.
+    #[serde(default)]
+    pub los_integral: f64,
     /// Speed controller's integral time, s.
     #[serde(default = "default_ti")]
     pub speed_ti_s: f64,
@@ -117,6 +121,7 @@ impl Default for RouteHelmSpec {
             turn_radius_l: three(),
             kp: default_kp(),
             kd_s: default_kd_s(),
+            los_integral: 0.0,
             speed_ti_s: default_ti(),
             slow_down_l: default_slow_down(),
             follow_gap_l: default_follow_gap(),
@@ -155,6 +160,7 @@ impl RouteParams {
                 lookahead_m: spec.lookahead_l * lpp,
                 acceptance_m: spec.acceptance_l * lpp,
                 turn_radius_m: spec.turn_radius_l * lpp,
+                integral: spec.los_integral,
             },
             kp: spec.kp,
             kd_s: spec.kd_s,
@@ -192,6 +198,8 @@ pub struct RouteFollower {
     pub service_speed_m_s: f64,
     /// The last cross-track error, m (positive: to starboard of the lane).
     pub cross_track_m: f64,
+    /// The integral LOS's state, m ([`super::los`]).
+    pub integral_m: f64,
     /// The route's end has been reached.
     pub arrived: bool,
     /// What the last orders did.
@@ -234,6 +242,7 @@ impl RouteFollower {
             speed,
             service_speed_m_s,
             cross_track_m: 0.0,
+            integral_m: 0.0,
             arrived: false,
             behaviour: Behaviour::FollowingRoute,
             avoider: Avoider::default(),
@@ -309,7 +318,18 @@ impl RouteFollower {
                 }
             }
         }
-        let g = los.guide(&self.track, self.segment, pos, offset_m);
+        let g = los.guide(&self.track, self.segment, pos, offset_m, self.integral_m);
+        let (psi, r) = (v.state[2], v.state[5]);
+        if los.integral > 0.0 && self.turning.is_none() {
+            let speed = v.state[3].hypot(v.state[4]);
+            let lu = v.ship.lpp / speed.max(STEERAGE_M_S);
+            let lane_error = g.cross_track_m - offset_m;
+            if steady(wrap_pi(g.course - psi), r, lu)
+                && lane_error.abs() < STEADY_LANE_ERROR * los.lookahead_m
+            {
+                self.integral_m = los.integrate(self.integral_m, lane_error, speed * dt);
+            }
+        }
         self.segment = g.segment;
         self.along_m = self.track.along_m(g.segment, g.to_go_m);
         self.cross_track_m = g.cross_track_m;
@@ -323,7 +343,6 @@ impl RouteFollower {
             kd_s: p.kd_s,
             neutral: self.neutral,
         };
-        let (psi, r) = (v.state[2], v.state[5]);
         if let Some((side, target)) = self.turning {
             // The keeper takes over where it would order its neutral rudder (turn.rs).
             if side * wrap_pi(target - psi) <= r.abs() * p.kd_s / p.kp {
@@ -413,6 +432,19 @@ impl RouteFollower {
             self.speed.order(u_d, v.state[3], dt, v.ship.max_rps)
         };
     }
+}
+
+/// The integral LOS takes up only what is left when the ship holds a course: a heading error
+/// within [`STEADY_HEADING_DEG`], a yaw rate within [`STEADY_RATE_L`] radians per ship length
+/// sailed (3 deg a length), and within [`STEADY_LANE_ERROR`] of the lookahead off the lane;
+/// not in a planned turn. A choice: integrated through a turn or a swing it wound up and
+/// carried a bias out of it.
+pub const STEADY_HEADING_DEG: f64 = 5.0;
+pub const STEADY_RATE_L: f64 = 0.05;
+pub const STEADY_LANE_ERROR: f64 = 0.1;
+
+fn steady(heading_error: f64, r: f64, lu_s: f64) -> bool {
+    heading_error.abs() < STEADY_HEADING_DEG.to_radians() && r.abs() * lu_s < STEADY_RATE_L
 }
 
 /// The wheel-over distance before the corner of the bend after segment `k` for a turn on the

@@ -16,8 +16,10 @@
 //! integrator separation and a bound, anti-windup measures: a ship that stops for another
 //! and then gathers way again spends minutes metres per second short of its speed, and an
 //! integral of all of it would carry it knots past its desired speed, into the ship it
-//! stopped for). The order may go astern (down to -n_max) when the vessel is much faster
-//! than desired, as a helmsman stopping behind a stopped ship would.
+//! stopped for). Braking ([`SpeedPi::order_braking`]), the order may go astern (down to
+//! -n_max) when the vessel is much faster than desired, as a helmsman stopping behind a
+//! stopped ship would; easing ([`SpeedPi::order`]) keeps at least [`STEERAGE_REVS`] of the
+//! revolutions for the new speed.
 
 /// A PI speed controller, in revolutions per second and m/s.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -45,6 +47,14 @@ pub const INTEGRATE_WITHIN_M_S: f64 = 1.0;
 /// its lane.
 pub const BRAKING_GAIN: f64 = 10.0;
 
+/// The least share of the feedforward's revolutions for the desired speed that easing orders
+/// ([`SpeedPi::order`]). A choice: a ship easing from 10 to 4 kn with its revolutions cut to
+/// idle has no screw race over its rudder (the MMG rudder inflow falls with the propeller's
+/// loading), and the thesis ship swung +-80 m about its lane in the bundled harbour's basin at
+/// 2-10 rpm; at half the revolutions for the new speed it keeps steerage, and loses speed a
+/// little later, which the slow-down distance ahead of a lower limit allows for.
+pub const STEERAGE_REVS: f64 = 0.5;
+
 /// Default integral time of [`SpeedPi`], s.
 pub const DEFAULT_TI_S: f64 = 60.0;
 
@@ -61,9 +71,12 @@ impl SpeedPi {
     }
 
     /// The revolutions to order for desired speed `u_d` at surge speed `u`, over a step of
-    /// `dt` s, within [-`max_rps`, `max_rps`].
+    /// `dt` s, within [-`max_rps`, `max_rps`], and never below [`STEERAGE_REVS`] of the
+    /// feedforward's revolutions for `u_d`: easing to a lower speed, the helmsman keeps the
+    /// screw turning ahead.
     pub fn order(&mut self, u_d: f64, u: f64, dt: f64, max_rps: f64) -> f64 {
-        self.order_with(u_d, u, dt, max_rps, 1.0)
+        let n = self.order_with(u_d, u, dt, max_rps, 1.0);
+        n.max(STEERAGE_REVS * self.ff_rps_per_m_s * u_d.max(0.0))
     }
 
     /// [`SpeedPi::order`] braking: an excess of speed ordered down [`BRAKING_GAIN`] times
@@ -118,8 +131,10 @@ mod tests {
         // Far too slow: the order saturates and the integral holds.
         let n = c.order(5.0, -20.0, 1.0, 2.0);
         assert_eq!((n, c.integral_m), (2.0, 1.0));
-        // Far too fast: full astern, and the integral holds.
-        assert_eq!(c.order(1.0, 30.0, 1.0, 2.0), -2.0);
+        // Far too fast: easing, the screw kept at half the revolutions for the new speed;
+        // braking, full astern; the integral holds.
+        assert_eq!(c.order(1.0, 30.0, 1.0, 2.0), STEERAGE_REVS * 0.2);
+        assert_eq!(c.order_braking(1.0, 30.0, 1.0, 2.0), -2.0);
         assert_eq!(c.integral_m, 1.0);
         // More than 2 kn short, within the limits: proportional only, the integral holds.
         let n = c.order(5.0, 3.5, 1.0, 10.0);
@@ -131,12 +146,14 @@ mod tests {
     fn braking_orders_an_excess_of_speed_down_harder_and_nothing_else() {
         let (mut a, mut b) = (SpeedPi::new(5.0, 1.0), SpeedPi::new(5.0, 1.0));
         // 2 m/s too fast, beyond the integral's band: feedforward of 3 m/s, less the error
-        // once (order) or BRAKING_GAIN times (braking), at 0.2 rev/s per m/s.
+        // once (order, 0.2 rev/s) or BRAKING_GAIN times (braking), at 0.2 rev/s per m/s.
         let (n, m) = (
             a.order(3.0, 5.0, 0.1, 10.0),
             b.order_braking(3.0, 5.0, 0.1, 10.0),
         );
-        assert!((n - 0.2 * (3.0 - 2.0)).abs() < 1e-12);
+        // Easing, the screw is kept at STEERAGE_REVS of the 3 m/s feedforward (0.3 rev/s),
+        // above the 0.2 rev/s the law gives.
+        assert!((n - 0.2 * 3.0 * STEERAGE_REVS).abs() < 1e-12);
         assert!((m - 0.2 * (3.0 - 2.0 * BRAKING_GAIN)).abs() < 1e-12);
         // Too slow: the same order either way.
         let (mut a, mut b) = (SpeedPi::new(5.0, 1.0), SpeedPi::new(5.0, 1.0));

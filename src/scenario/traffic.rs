@@ -19,6 +19,7 @@
 //!                                  # (a ship turning wider plans its own: helm::turn)
 //! kp = 2.0                         # PD heading gains
 //! kd_s = 60.0
+//! los_integral = 0.0               # integral LOS gain kappa (0: the plain law; 0.1 takes out a standing error)
 //! speed_ti_s = 60.0                # PI speed integral time
 //! slow_down_l = 8.0                # a lower limit ahead is taken up this far before it
 //! follow_gap_l = 2.5               # smallest gap to a vessel ahead in the lane, ship lengths
@@ -257,6 +258,7 @@ impl Scenario {
         ] {
             c.positive(&format!("traffic.helm.{k}"), v)?;
         }
+        c.non_negative("traffic.helm.los_integral", h.los_integral)?;
         check_avoidance(&c, "traffic.helm.avoidance", &h.avoidance)?;
         if spec.fleet.is_empty() {
             return Err(InputError::new(

@@ -100,10 +100,10 @@ pub struct Traffic {
     next_arrival: usize,
     /// Arrivals (indices) waiting to enter, per stream.
     waiting: Vec<VecDeque<usize>>,
-    /// Each route's track, by (from node, to node).
-    tracks: BTreeMap<(usize, usize), Arc<Track>>,
-    /// Each route's legs along its track, by (from node, to node).
-    parts: BTreeMap<(usize, usize), Arc<[LegPart]>>,
+    /// Each route's track, by (from node, to node, fleet entry: its lane by its beam).
+    tracks: BTreeMap<(usize, usize, usize), Arc<Track>>,
+    /// Each route's legs along its track, by (from node, to node, fleet entry).
+    parts: BTreeMap<(usize, usize, usize), Arc<[LegPart]>>,
     /// Each vessel's route legs, and how far along its route's whole track it entered, m, by
     /// world id.
     route_of: Vec<(Arc<[LegPart]>, f64)>,
@@ -190,9 +190,12 @@ impl Traffic {
                             "give destinations that the fairway joins to the stream's node",
                         )
                     })?;
-                let (track, legs) = route_track_parts(f, &r);
-                tracks.insert((*at, to), Arc::new(track));
-                parts.insert((*at, to), Arc::from(legs));
+                // Each fleet type's lane by its beam (route::Route::for_beam).
+                for (k, e) in setup.fleet.iter().enumerate() {
+                    let (track, legs) = route_track_parts(f, &r.clone().for_beam(f, e.ship.beam));
+                    tracks.insert((*at, to, k), Arc::new(track));
+                    parts.insert((*at, to, k), Arc::from(legs));
+                }
             }
         }
         let streams: Vec<Stream> = setup.streams.iter().map(|(_, s)| s.clone()).collect();
@@ -203,7 +206,7 @@ impl Traffic {
             .map(|(k, a)| {
                 let at = setup.streams[a.stream].0;
                 let e = &setup.fleet[a.fleet];
-                let track = &tracks[&(at, a.destination)];
+                let track = &tracks[&(at, a.destination, a.fleet)];
                 Transit::due(
                     format!("{}-{k}", e.name),
                     e.name.clone(),
@@ -305,7 +308,7 @@ impl Traffic {
                 let id = self.world.insert(vessel, helm);
                 self.arrival_of.push(k);
                 let a = self.arrivals[k];
-                let key = (self.setup.streams[a.stream].0, a.destination);
+                let key = (self.setup.streams[a.stream].0, a.destination, a.fleet);
                 let lpp = self.setup.fleet[a.fleet].ship.lpp;
                 let entered_at_m = cut_m(&self.tracks[&key], lpp);
                 self.route_of.push((self.parts[&key].clone(), entered_at_m));
@@ -328,9 +331,9 @@ impl Traffic {
         let entry = &self.setup.fleet[a.fleet];
         let plan = window::Plan {
             fairway: &self.setup.fairway.fairway,
-            parts: &self.parts[&(at, a.destination)],
+            parts: &self.parts[&(at, a.destination, a.fleet)],
             // It enters a ship length along its track ([`track_from`]).
-            entry_m: cut_m(&self.tracks[&(at, a.destination)], entry.ship.lpp),
+            entry_m: cut_m(&self.tracks[&(at, a.destination, a.fleet)], entry.ship.lpp),
             ship: &entry.ship,
             service_m_s: entry.service_speed_m_s,
             squat: self.setup.options.squat,
@@ -345,7 +348,7 @@ impl Traffic {
         let (at, _) = self.setup.streams[a.stream];
         let entry = &self.setup.fleet[a.fleet];
         let ship = &entry.ship;
-        let full = &self.tracks[&(at, a.destination)];
+        let full = &self.tracks[&(at, a.destination, a.fleet)];
         let params = &self.params[a.fleet];
         let track = Arc::new(track_from(full, ship.lpp, params.los.acceptance_m));
         let p = track.points[0];
