@@ -221,6 +221,9 @@ pub struct Orders {
     pub offset_rate_m_s: f64,
     /// A cap on the speed, m/s, while giving way, or for a move the room cuts short.
     pub speed_cap_m_s: Option<f64>,
+    /// Holding back behind a ship it may not pass (rule 9(e)): the range to it, m, and the
+    /// speed it closes at, m/s, for the keeping of distance ([`super::route`]).
+    pub hold_back: Option<(f64, f64)>,
 }
 
 /// The ship an avoider steers, as it is this step.
@@ -316,6 +319,7 @@ impl Avoider {
         // A move to the side of a threat met head-on, given way to or passed close: when it
         // is over.
         let mut side_move = None;
+        let mut hold_back = None;
         if let Some(s) = seen {
             let t = s.threat;
             let until = now_s + t.cpa.tcpa_s.max(0.0) + a.clear_s;
@@ -363,7 +367,13 @@ impl Avoider {
                     self.hold_until_s = self.hold_until_s.max(passed);
                     rule = "rule 13, 34(c)(i)";
                 }
-                Role::Overtaking if !self.overtaking() => rule = "rule 9(e)",
+                // Holding back where the reach is too narrow to pass: behind the ship ahead,
+                // in the lane or not (a ship stopped across the lane, or on the bank, is
+                // not the lane's ship ahead, but it is in the way).
+                Role::Overtaking if !self.overtaking() => {
+                    rule = "rule 9(e)";
+                    hold_back = Some((t.cpa.range_m, t.cpa.relative_speed_m_s));
+                }
                 // Being overtaken by a ship that signalled and is passing (its helmsman
                 // overtaking by agreement): agree (rule 34(c)(ii)) and make room to starboard
                 // (rule 9(e)(i)), half of what the pass lacks of the passing distance.
@@ -441,6 +451,7 @@ impl Avoider {
             offset_rate_m_s: if dt > 0.0 { step / dt } else { 0.0 },
             speed_cap_m_s: (now_s < self.slow_until_s)
                 .then_some(a.give_way_speed * own.service_m_s),
+            hold_back,
         }
     }
 }
@@ -600,5 +611,30 @@ mod tests {
             assert!(o.offset_m <= 34.0 + 1e-12, "{o:?}");
         }
         assert!((near.offset_m - 34.0).abs() < 1e-9);
+    }
+
+    /// Coming up on a ship it may not pass (no room to port for the pass), the helmsman holds
+    /// back behind it, in its lane or not: the orders carry the range and the closing speed
+    /// for the keeping of distance. With the room, it passes and holds nothing back.
+    #[test]
+    fn a_ship_that_may_not_pass_holds_back_behind_the_one_ahead() {
+        let a = Avoidance::new(&AvoidanceSpec::default(), 120.0, 26.0, 8.7).unwrap();
+        let mut seen = head_on(10.0);
+        seen.threat.role = Role::Overtaking;
+        seen.threat.cpa.range_m = 600.0;
+        seen.threat.cpa.relative_speed_m_s = 3.0;
+        let mut d = Vec::new();
+        // 400 m of room to port holds the pass (104 m abeam and 78 m for an oncoming ship,
+        // plus half the beam and the clearance); 40 m is far less.
+        let mut open_water = water(500.0);
+        open_water.banks[0].as_mut().unwrap().distance_to_toe_m = 400.0;
+        let mut narrow = water(500.0);
+        narrow.banks[0].as_mut().unwrap().distance_to_toe_m = 40.0;
+        let o = Avoider::default().orders(&a, Some(seen), &narrow, &own(0.0), 0.0, 1.0, &mut d);
+        assert_eq!(o.hold_back, Some((600.0, 3.0)));
+        assert_eq!(d[0].rule, "rule 9(e)");
+        let o = Avoider::default().orders(&a, Some(seen), &open_water, &own(0.0), 0.0, 1.0, &mut d);
+        assert_eq!(o.hold_back, None);
+        assert!(o.offset_m < 0.0);
     }
 }

@@ -37,6 +37,7 @@ use super::turn::TurnPlan;
 use crate::ship::Vessel;
 use crate::units::wrap_pi;
 use crate::world::Felt;
+use crate::world::pairs::Ahead;
 
 /// The route helmsman's settings, as a traffic scenario gives them (`[traffic.helm]`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -362,7 +363,18 @@ impl RouteFollower {
             Behaviour::FollowingRoute
         };
         let mut keeping = false;
-        if let Some(a) = felt.ahead {
+        // The ship ahead in the lane, or, holding back behind a ship it may not pass that is
+        // not in its lane (stopped across it, or on its bank), that ship: its gap midship to
+        // midship less a length (two ships of this one's length), its speed this one's less
+        // the speed it closes at.
+        let held = avoid
+            .and_then(|o| o.hold_back)
+            .map(|(range, closing)| Ahead {
+                gap_m: range - v.ship.lpp,
+                speed_m_s: (v.state[3] - closing).max(0.0),
+                id: 0,
+            });
+        if let Some(a) = felt.ahead.or(held) {
             let follow = (a.speed_m_s + (a.gap_m - p.follow_gap_m) / p.follow_time_s).max(0.0);
             if follow < u_d {
                 u_d = follow;
