@@ -144,6 +144,49 @@ fn head_on_both_alter_to_starboard_and_pass_clear() {
     );
 }
 
+/// `[traffic.incident]`: the two ships that collide head-on with avoidance off are taken out
+/// of the world `clear_after_s` after they strand (`cleared`), or the run ends at the step
+/// they strand (`ends_run`); by default they stay to the end.
+#[test]
+fn a_stranded_ship_stays_is_cleared_or_ends_the_run_by_the_incident_policy() {
+    fn policy(after: &'static str) -> impl Fn(String) -> String {
+        move |t: String| {
+            no_avoidance(t)
+                + &format!("\n[traffic.incident]\nafter = \"{after}\"\nclear_after_s = 120.0\n")
+        }
+    }
+    let stays = run("head-on.toml", no_avoidance);
+    let t = &stays.traffic;
+    assert_eq!(t.world.vessels.len(), 2);
+    let struck = t
+        .transits
+        .iter()
+        .map(|r| r.stranded_s.unwrap())
+        .fold(0.0, f64::max);
+    assert!(t.transits.iter().all(|r| r.cleared_s.is_none()));
+    assert!(t.world.time >= t.setup.duration_s - 1e-6);
+
+    let cleared = run("head-on.toml", policy("cleared"));
+    let t = &cleared.traffic;
+    assert!(t.world.vessels.is_empty());
+    for r in &t.transits {
+        assert_eq!(r.status(), "stranded");
+        let (s, c) = (r.stranded_s.unwrap(), r.cleared_s.unwrap());
+        assert!((c - s - 120.0).abs() < 0.1 + 1e-9, "{s} {c}");
+    }
+
+    let ends = run("head-on.toml", policy("ends_run"));
+    let t = &ends.traffic;
+    let first = t
+        .transits
+        .iter()
+        .filter_map(|r| r.stranded_s)
+        .fold(f64::INFINITY, f64::min);
+    assert_eq!(t.ended_by_incident_s(), Some(first));
+    assert!((t.world.time - first).abs() < 1e-9);
+    assert!(first <= struck && first < t.setup.duration_s);
+}
+
 #[test]
 fn head_on_with_avoidance_off_ends_in_contact() {
     let o = run("head-on.toml", no_avoidance);

@@ -24,6 +24,9 @@
 //! slow_down_l = 8.0                # a lower limit ahead is taken up this far before it
 //! follow_gap_l = 2.5               # smallest gap to a vessel ahead in the lane, ship lengths
 //! follow_time_s = 120.0            # time to close or open a gap
+//! [traffic.incident]               # what happens to a stranded vessel (traffic::incident)
+//! after = "stays"                  # stays | cleared | ends_run
+//! clear_after_s = 7200.0           # with cleared: taken out of the world this long after
 //! [traffic.helm.avoidance]         # COLREG collision avoidance (helm::colreg); the defaults
 //! enabled = true                   # false: hold the route whatever comes
 //! passing_distance_b = 3.0         # CPA aimed for, centre to centre, own beams
@@ -86,6 +89,9 @@ pub struct TrafficSpec {
     /// The tidal window every departure waits for ([`crate::traffic::window`]).
     #[serde(default)]
     pub window: Option<WindowSpec>,
+    /// What happens to a stranded vessel ([`crate::traffic::incident`]).
+    #[serde(default)]
+    pub incident: crate::traffic::incident::IncidentSpec,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -241,6 +247,10 @@ impl Scenario {
             )
         })?;
         c.positive("scenario.duration_s", duration)?;
+        c.positive(
+            "traffic.incident.clear_after_s",
+            spec.incident.clear_after_s,
+        )?;
         if let Some(t) = &f.throughput {
             t.check(src)?;
         }
@@ -515,6 +525,7 @@ impl Scenario {
             tide,
             window,
             drop_diverged: false,
+            incident: spec.incident,
         };
         Ok(Traffic::new(world, setup)?)
     }

@@ -146,6 +146,8 @@ pub const TRANSIT_COLUMNS: &[(&str, Kind)] = &[
     ("bank_contacts", I),
     ("hull_contacts", I),
     ("near_misses", I),
+    ("stranded_s", F),
+    ("cleared_s", F),
 ];
 
 /// The encounter table's columns, in order.
@@ -328,6 +330,8 @@ pub fn transits(study: &Study) -> Table {
             r.i("bank_contacts", n[1] as i64);
             r.i("hull_contacts", n[2] as i64);
             r.i("near_misses", n[3] as i64);
+            r.f("stranded_s", opt(t.stranded_s));
+            r.f("cleared_s", opt(t.cleared_s));
         }
     }
     r.table

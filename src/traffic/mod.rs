@@ -24,6 +24,7 @@
 pub mod arrivals;
 pub mod bench;
 pub mod helmsmen;
+pub mod incident;
 pub mod track;
 pub mod transit;
 pub mod window;
@@ -89,6 +90,8 @@ pub struct Setup {
     /// the run goes on (a throughput study's choice: one hull model's failure in shallow
     /// water does not end hours of traffic); false: the run fails with the divergence.
     pub drop_diverged: bool,
+    /// What happens to a stranded vessel ([`incident`]).
+    pub incident: incident::IncidentSpec,
 }
 
 /// A traffic run in progress.
@@ -98,6 +101,8 @@ pub struct Traffic {
     pub setup: Setup,
     pub arrivals: Vec<Arrival>,
     next_arrival: usize,
+    /// When an incident ended the run (`ends_run`), s.
+    ended_s: Option<f64>,
     /// Arrivals (indices) waiting to enter, per stream.
     waiting: Vec<VecDeque<usize>>,
     /// Each route's track, by (from node, to node, fleet entry: its lane by its beam).
@@ -226,6 +231,7 @@ impl Traffic {
             setup,
             arrivals,
             next_arrival: 0,
+            ended_s: None,
             tracks,
             parts,
             route_of: Vec::new(),
@@ -263,6 +269,7 @@ impl Traffic {
         self.update_transits();
         observe(self);
         self.leave();
+        self.clear_incidents();
         Ok(())
     }
 
@@ -500,6 +507,9 @@ impl Traffic {
                 t.on_leg(p, entered_at_m, &fw.legs[p.leg].id, node, w.time);
             }
             t.stranded |= w.stranded[i];
+            if t.stranded && t.stranded_s.is_none() {
+                t.stranded_s = Some(w.time);
+            }
         }
     }
 
@@ -514,6 +524,39 @@ impl Traffic {
                 self.left_validity.merge(&v.validity);
                 let t = &mut self.transits[self.arrival_of[w.ids[i]]];
                 t.diverged = Some((e.time_s, format!("{}: {}", e.reason, e.state)));
+                t.waiting(None, w.time);
+                t.end_passage(w.time);
+            }
+        }
+        self.world.retain(&keep);
+    }
+
+    /// The stranded vessels whose time is up are taken out of the world (the `cleared`
+    /// policy), and the first stranding ends the run (`ends_run`).
+    fn clear_incidents(&mut self) {
+        let (w, policy) = (&self.world, self.setup.incident);
+        if policy.after == incident::After::EndsRun
+            && self.ended_s.is_none()
+            && w.stranded.iter().any(|&s| s)
+        {
+            self.ended_s = Some(w.time);
+        }
+        if policy.after != incident::After::Cleared {
+            return;
+        }
+        let cleared = |i: usize| {
+            let t = &self.transits[self.arrival_of[w.ids[i]]];
+            t.stranded_s.is_some_and(|s| policy.cleared(s, w.time))
+        };
+        if !(0..w.vessels.len()).any(cleared) {
+            return;
+        }
+        let keep: Vec<bool> = (0..w.vessels.len()).map(|i| !cleared(i)).collect();
+        for (i, v) in w.vessels.iter().enumerate() {
+            if !keep[i] {
+                self.left_validity.merge(&v.validity);
+                let t = &mut self.transits[self.arrival_of[w.ids[i]]];
+                t.cleared_s = Some(w.time);
                 t.waiting(None, w.time);
                 t.end_passage(w.time);
             }
@@ -559,9 +602,14 @@ impl Traffic {
         self.waiting.iter().map(VecDeque::len).collect()
     }
 
-    /// Whether the run's time is up.
+    /// Whether the run's time is up, or an incident ended it (`ends_run`).
     pub fn done(&self) -> bool {
-        self.world.time >= self.setup.duration_s - 1e-9
+        self.ended_s.is_some() || self.world.time >= self.setup.duration_s - 1e-9
+    }
+
+    /// When an incident ended the run (the `ends_run` policy), s.
+    pub fn ended_by_incident_s(&self) -> Option<f64> {
+        self.ended_s
     }
 
     /// Every vessel's validity exceedances, those still in the world and those gone.

@@ -115,6 +115,10 @@ pub struct Transit {
     pub max_rudder_deg: f64,
     pub max_drift_deg: f64,
     pub stranded: bool,
+    /// When it stranded, s, and when it was cleared (taken out of the world,
+    /// [`super::incident`]), s.
+    pub stranded_s: Option<f64>,
+    pub cleared_s: Option<f64>,
     /// Its hull model diverged, and it was taken out of the world ([`super::Traffic`]'s
     /// `drop_diverged`): when, and why.
     pub diverged: Option<(f64, String)>,
@@ -156,6 +160,8 @@ impl Transit {
             max_rudder_deg: 0.0,
             max_drift_deg: 0.0,
             stranded: false,
+            stranded_s: None,
+            cleared_s: None,
             diverged: None,
             waits: Vec::new(),
             passages: Vec::new(),
