@@ -213,7 +213,7 @@ fn each_decision_is_an_event_of_the_run_log_with_its_rule_reason_and_counterpart
 
 #[test]
 fn in_shallow_water_the_speed_is_held_to_what_leaves_the_net_under_keel_clearance() {
-    use narrows::helm::colreg::safe_speed_m_s;
+    use narrows::helm::safe_speed::safe_speed_m_s;
     // A ship of T = 8.7 m alone in a 10 m channel (H/T 1.15), bidden to sail at 5 m/s.
     let run_at = |depth_m: f64, helm: RouteHelmSpec| {
         let fairway = bench::straight(8_000.0, depth_m).unwrap();

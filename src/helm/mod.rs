@@ -15,6 +15,7 @@ pub mod los;
 pub mod pd;
 pub mod reach;
 pub mod route;
+pub mod safe_speed;
 pub mod script;
 pub mod speed;
 pub mod threat;
@@ -109,7 +110,7 @@ pub enum Behaviour {
     /// Passing the ship ahead on its port side, the reach having room (rules 13, 34(c)).
     Overtaking,
     /// Slowed for the depth: the speed whose squat leaves the net under-keel clearance
-    /// (rule 6(b)(vi), [`colreg::safe_speed_m_s`]).
+    /// (rule 6(b)(vi), [`safe_speed::safe_speed_m_s`]).
     SafeSpeed,
     /// Stopped, or stopping, before a reach that the ship in it may not be met in
     /// ([`reach`]).

@@ -24,13 +24,12 @@ use std::sync::Arc;
 use serde::{Deserialize, Serialize};
 
 use super::Behaviour;
-use super::colreg::{
-    Avoidance, AvoidanceSpec, Avoider, Own, STEERAGE_M_S, crowd_speed_cap, safe_speed_cap,
-};
+use super::colreg::{Avoidance, AvoidanceSpec, Avoider, Own};
 use super::decision::Decision;
 use super::los::{Los, Track};
 use super::pd::HeadingKeeper;
 use super::reach::{self, ReachKeeper};
+use super::safe_speed::{STEERAGE_M_S, crowd_speed_cap, safe_speed_cap};
 use super::speed::{self, SpeedPi};
 use super::threat::Role;
 use super::turn::TurnPlan;
@@ -322,13 +321,12 @@ impl RouteFollower {
         let g = los.guide(&self.track, self.segment, pos, offset_m, self.integral_m);
         let (psi, r) = (v.state[2], v.state[5]);
         if los.integral > 0.0 && self.turning.is_none() {
-            let speed = v.state[3].hypot(v.state[4]);
-            let lu = v.ship.lpp / speed.max(STEERAGE_M_S);
+            let lu = v.ship.lpp / speed_m_s.max(STEERAGE_M_S);
             let lane_error = g.cross_track_m - offset_m;
             if steady(wrap_pi(g.course - psi), r, lu)
                 && lane_error.abs() < STEADY_LANE_ERROR * los.lookahead_m
             {
-                self.integral_m = los.integrate(self.integral_m, lane_error, speed * dt);
+                self.integral_m = los.integrate(self.integral_m, lane_error, speed_m_s * dt);
             }
         }
         self.segment = g.segment;

@@ -25,6 +25,7 @@ pub mod arrivals;
 pub mod bench;
 pub mod helmsmen;
 pub mod incident;
+mod leaving;
 pub mod track;
 pub mod transit;
 pub mod window;
@@ -511,76 +512,6 @@ impl Traffic {
                 t.stranded_s = Some(w.time);
             }
         }
-    }
-
-    /// Take the vessel that diverged out of the world. Its step has been taken by every
-    /// vessel (the clock has moved on); the events stage of that step is skipped, so the
-    /// others' ongoing events lose one step of their length.
-    fn drop(&mut self, e: &crate::error::Divergence) {
-        let w = &self.world;
-        let keep: Vec<bool> = w.vessels.iter().map(|v| v.name != e.vessel).collect();
-        for (i, v) in w.vessels.iter().enumerate() {
-            if !keep[i] {
-                self.left_validity.merge(&v.validity);
-                let t = &mut self.transits[self.arrival_of[w.ids[i]]];
-                t.diverged = Some((e.time_s, format!("{}: {}", e.reason, e.state)));
-                t.waiting(None, w.time);
-                t.end_passage(w.time);
-            }
-        }
-        self.world.retain(&keep);
-    }
-
-    /// The stranded vessels whose time is up are taken out of the world (the `cleared`
-    /// policy), and the first stranding ends the run (`ends_run`).
-    fn clear_incidents(&mut self) {
-        let (w, policy) = (&self.world, self.setup.incident);
-        if policy.after == incident::After::EndsRun
-            && self.ended_s.is_none()
-            && w.stranded.iter().any(|&s| s)
-        {
-            self.ended_s = Some(w.time);
-        }
-        if policy.after != incident::After::Cleared {
-            return;
-        }
-        let cleared = |i: usize| {
-            let t = &self.transits[self.arrival_of[w.ids[i]]];
-            t.stranded_s.is_some_and(|s| policy.cleared(s, w.time))
-        };
-        if !(0..w.vessels.len()).any(cleared) {
-            return;
-        }
-        let keep: Vec<bool> = (0..w.vessels.len()).map(|i| !cleared(i)).collect();
-        for (i, v) in w.vessels.iter().enumerate() {
-            if !keep[i] {
-                self.left_validity.merge(&v.validity);
-                let t = &mut self.transits[self.arrival_of[w.ids[i]]];
-                t.cleared_s = Some(w.time);
-                t.waiting(None, w.time);
-                t.end_passage(w.time);
-            }
-        }
-        self.world.retain(&keep);
-    }
-
-    /// The vessels at their destinations leave the world.
-    fn leave(&mut self) {
-        let w = &self.world;
-        if !w.helms.iter().any(Helm::arrived) {
-            return;
-        }
-        let keep: Vec<bool> = w.helms.iter().map(|h| !h.arrived()).collect();
-        for (i, v) in w.vessels.iter().enumerate() {
-            if !keep[i] {
-                self.left_validity.merge(&v.validity);
-                let t = &mut self.transits[self.arrival_of[w.ids[i]]];
-                t.arrived_s = Some(w.time);
-                t.waiting(None, w.time);
-                t.end_passage(w.time);
-            }
-        }
-        self.world.retain(&keep);
     }
 
     /// Where the vessel at world index `i` is on its route: the leg's part of the track, and

@@ -41,6 +41,7 @@
 pub mod broad_phase;
 pub mod contact;
 pub mod events;
+mod felt;
 pub mod pairs;
 pub mod reaches;
 mod vessel_stages;
@@ -50,10 +51,10 @@ use std::time::{Duration, Instant};
 use crate::error::Divergence;
 use crate::helm::Helm;
 use crate::interaction::Models;
-use crate::interaction::ship_ship::{self, Kind};
+use crate::interaction::ship_ship;
 use crate::ship::{Integrator, Vessel};
 use crate::validity::ValidityPolicy;
-use crate::water::{Local, Waterway};
+use crate::water::Waterway;
 
 use broad_phase::{BroadPhase, INTERACTION_RANGE_L, PERCEPTION_AHEAD_L, hull_box_ahead};
 use rayon::prelude::*;
@@ -64,51 +65,8 @@ pub const PARALLEL_MIN_VESSELS: usize = 64;
 /// Vessels per rayon task.
 pub const PARALLEL_CHUNK: usize = 64;
 pub use events::{Condition, Event, EventKind};
+pub use felt::Felt;
 pub use pairs::{Ahead, PairEffect, ahead_of};
-
-/// What a vessel felt of its surroundings in the last step.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Felt {
-    pub local: Local,
-    /// Bank sway force (N) and yaw moment (N m), summed over both banks.
-    pub bank: [f64; 2],
-    /// Ship-to-ship sway force and yaw moment, summed over the pairs.
-    pub ships: [f64; 2],
-    /// The nearest pair this step: (kind, stagger xi', CY, CN), if any.
-    pub pair: Option<(Kind, f64, f64, f64)>,
-    /// Section area of the other ships in this vessel's cross-section, m^2.
-    pub other_ships_area_m2: f64,
-    /// Under-keel clearance at the deepest point, m.
-    pub ukc_m: f64,
-    /// The nearest vessel ahead in this vessel's lane, among the pairs ([`ahead_of`]).
-    pub ahead: Option<Ahead>,
-    /// The most pressing threat among the pairs, for a helmsman that avoids collisions
-    /// ([`crate::helm::threat`]).
-    pub threat: Option<crate::helm::threat::Seen>,
-    /// Other ships within the helmsman's crowd range ([`crate::helm::colreg::crowd_speed_cap`]).
-    pub crowd: u32,
-    /// The least lateral distance, midship to midship, to a ship alongside on each side
-    /// [port, starboard], m (infinite: none; [`pairs::alongside_of`]): a move is not given
-    /// back toward a ship still there ([`crate::helm::colreg`]).
-    pub alongside_m: [f64; 2],
-}
-
-impl Felt {
-    fn empty(local: Local) -> Felt {
-        Felt {
-            local,
-            bank: [0.0; 2],
-            ships: [0.0; 2],
-            pair: None,
-            other_ships_area_m2: 0.0,
-            ukc_m: f64::INFINITY,
-            ahead: None,
-            threat: None,
-            crowd: 0,
-            alongside_m: [f64::INFINITY; 2],
-        }
-    }
-}
 
 /// The stages of a step, in order (design.md, "One step of the world").
 pub const STAGES: [&str; 8] = [
