@@ -193,6 +193,9 @@ fn traffic(
     handle_signals();
     let run = scenario.run_traffic_logged(log, &STOP)?;
     let t = &run.traffic;
+    for n in &t.passage_notes {
+        eprintln!("warning: {n}");
+    }
     let files = [
         ("tracks.csv", run.tracks_csv.clone()),
         ("transits.csv", traffic_run::transits_csv(t)),
@@ -215,7 +218,7 @@ fn traffic(
     let all = serde_json::json!({
         "scenario": name,
         "description": scenario.file.scenario.description,
-        "warnings": scenario.warnings(),
+        "warnings": scenario.warnings().into_iter().chain(t.passage_notes.iter().cloned()).collect::<Vec<_>>(),
         "traffic": traffic_run::summary(&run),
         "throughput": kpis,
         "csv": paths,

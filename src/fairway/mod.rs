@@ -14,6 +14,7 @@
 pub mod bank;
 pub mod geojson_file;
 pub mod geometry;
+pub mod lane;
 pub mod projection;
 pub mod route;
 pub mod toml_file;

@@ -145,95 +145,12 @@ impl Route {
     }
 
     /// The track's points, and for each of its segments (points k to k + 1) the fairway leg it
-    /// lies on.
-    ///
-    /// Each centreline segment is offset by the segment normal. Consecutive offset segments
-    /// are joined where their lines cross, if they cross within both segments (the inside of
-    /// a bend, or a lane that meets the next one inside both legs). Otherwise (the outside of a
-    /// bend, or a wide leg's lane running into a narrower leg's) the corner is cut: the track
-    /// leaves the first lane a distance D before its end and joins the second D after its
-    /// start, D being the gap between the two ends (at most half of either segment). So the
-    /// track never doubles back across a junction and stays within both legs' water.
+    /// lies on: the lane ([`Route::lane`], joined as `super::lane` describes) with no corner
+    /// swung.
     pub fn track_legs(&self, f: &Fairway) -> (Vec<[f64; 2]>, Vec<usize>) {
-        // Every offset segment, with its leg.
-        let mut segs: Vec<([f64; 2], [f64; 2], usize)> = Vec::new();
-        for r in &self.legs {
-            let mut line = f.legs[r.leg].centreline.clone();
-            if !r.forward {
-                line.reverse();
-            }
-            for w in line.windows(2) {
-                let (dx, dy) = (w[1][0] - w[0][0], w[1][1] - w[0][1]);
-                let l = (dx * dx + dy * dy).sqrt();
-                let right = [-dy / l * r.lane_offset_m, dx / l * r.lane_offset_m];
-                let q = |p: [f64; 2]| [p[0] + right[0], p[1] + right[1]];
-                segs.push((q(w[0]), q(w[1]), r.leg));
-            }
-        }
-        let mut out: Vec<[f64; 2]> = Vec::new();
-        let mut legs = Vec::new();
-        let push = |out: &mut Vec<[f64; 2]>, legs: &mut Vec<usize>, p: [f64; 2], leg: usize| {
-            if out.last().is_none_or(|o| super::dist(*o, p) > 1e-6) {
-                if !out.is_empty() {
-                    legs.push(leg);
-                }
-                out.push(p);
-            }
-        };
-        let Some(first) = segs.first() else {
-            return (out, legs);
-        };
-        push(&mut out, &mut legs, first.0, first.2);
-        for k in 0..segs.len() {
-            let (a0, a1, leg) = segs[k];
-            match segs.get(k + 1) {
-                None => push(&mut out, &mut legs, a1, leg),
-                Some(&(b0, b1, next_leg)) => match miter(a0, a1, b0, b1) {
-                    Some(m) => push(&mut out, &mut legs, m, leg),
-                    None => {
-                        let (pa, pb) = cut_corner(a0, a1, b0, b1);
-                        push(&mut out, &mut legs, pa, leg);
-                        push(&mut out, &mut legs, pb, next_leg);
-                    }
-                },
-            }
-        }
-        (out, legs)
+        let segs = self.lane_segments(f);
+        let lane = self.lane(f, &[]);
+        let legs = lane.on.iter().map(|&j| segs[j].leg).collect();
+        (lane.points, legs)
     }
-}
-
-/// Where segment a0-a1 crosses segment b0-b1, if it does (lines within about 0.5 deg of
-/// parallel do not cross).
-fn miter(a0: [f64; 2], a1: [f64; 2], b0: [f64; 2], b1: [f64; 2]) -> Option<[f64; 2]> {
-    if super::dist(a1, b0) <= 1e-9 {
-        return Some(a1);
-    }
-    let (da, db) = (
-        [a1[0] - a0[0], a1[1] - a0[1]],
-        [b1[0] - b0[0], b1[1] - b0[1]],
-    );
-    let cross = da[0] * db[1] - da[1] * db[0];
-    let scale = (da[0].hypot(da[1])) * (db[0].hypot(db[1]));
-    // Lines within about 0.5 deg of parallel do not meet usefully.
-    if cross.abs() < 1e-2 * scale {
-        return None;
-    }
-    let w = [b0[0] - a0[0], b0[1] - a0[1]];
-    let ta = (w[0] * db[1] - w[1] * db[0]) / cross;
-    let tb = (w[0] * da[1] - w[1] * da[0]) / cross;
-    ((0.0..=1.0).contains(&ta) && (0.0..=1.0).contains(&tb))
-        .then(|| [a0[0] + ta * da[0], a0[1] + ta * da[1]])
-}
-
-/// The corner cut between segments a and b: D before a's end and D after b's start, with D
-/// the gap between the ends, at most half of either segment.
-fn cut_corner(a0: [f64; 2], a1: [f64; 2], b0: [f64; 2], b1: [f64; 2]) -> ([f64; 2], [f64; 2]) {
-    let (la, lb) = (super::dist(a0, a1), super::dist(b0, b1));
-    let d = super::dist(a1, b0).min(0.5 * la).min(0.5 * lb);
-    let fa = d / la;
-    let fb = d / lb;
-    (
-        [a1[0] - fa * (a1[0] - a0[0]), a1[1] - fa * (a1[1] - a0[1])],
-        [b0[0] + fb * (b1[0] - b0[0]), b0[1] + fb * (b1[1] - b0[1])],
-    )
 }

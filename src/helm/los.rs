@@ -45,6 +45,10 @@ pub struct Track {
     /// The room on each side of segment k's line to its leg's bottom edge, [port, starboard],
     /// m (infinite unless the track is a route's: [`Track::with_room`]).
     room_m: Vec<[f64; 2]>,
+    /// Which of the ship's planned turns fits the bend after segment k ([`super::passage`]:
+    /// 0 the plan, 1 the tight turn; None unless the track is a planned route's:
+    /// [`Track::with_fits`]).
+    fits: Vec<Option<usize>>,
     /// Where segment k starts along the track, m.
     start_m: Vec<f64>,
     /// The reaches with a meeting rule, in order along the track (none unless the track is
@@ -98,7 +102,21 @@ impl Track {
             start_m,
             spans: Vec::new(),
             room_m: vec![[f64::INFINITY; 2]; n],
+            fits: vec![None; n],
         }
+    }
+
+    /// The track with, for each segment, which of the ship's planned turns fits the bend
+    /// after it.
+    pub fn with_fits(mut self, fits: Vec<Option<usize>>) -> Track {
+        debug_assert_eq!(fits.len(), self.segments());
+        self.fits = fits;
+        self
+    }
+
+    /// Which of the ship's planned turns fits the bend after segment k.
+    pub fn fits(&self, k: usize) -> Option<usize> {
+        self.fits[k]
     }
 
     /// The track with the room on each side of each segment, [port, starboard], m.

@@ -32,7 +32,7 @@ use super::reach::{self, ReachKeeper};
 use super::safe_speed::{STEERAGE_M_S, crowd_speed_cap, safe_speed_cap};
 use super::speed::{self, SpeedPi};
 use super::threat::Role;
-use super::turn::TurnPlan;
+use super::turn::{TurnPlan, Turning};
 use crate::ship::Vessel;
 use crate::units::wrap_pi;
 use crate::world::Felt;
@@ -149,6 +149,9 @@ pub struct RouteParams {
     pub turn: Option<TurnPlan>,
     /// With a plan: the distance the ship sails in the plan's lag, m.
     pub turn_lead_m: f64,
+    /// The tight turn ([`super::turn::TIGHT_RUDDER_DEG`]) for a bend the plan does not fit
+    /// ([`super::passage`]), and its lag's distance, m.
+    pub tight: Option<(TurnPlan, f64)>,
 }
 
 impl RouteParams {
@@ -171,6 +174,7 @@ impl RouteParams {
             avoidance: Avoidance::new(&spec.avoidance, lpp, beam, draught),
             turn: None,
             turn_lead_m: 0.0,
+            tight: None,
         }
     }
 
@@ -181,6 +185,22 @@ impl RouteParams {
         self.turn_lead_m = speed_m_s * plan.lag_s;
         self.turn = Some(plan);
         self
+    }
+
+    /// These settings with a tight turn `plan` as well, for a ship sailing at `speed_m_s`.
+    pub fn with_tight_turn(mut self, plan: TurnPlan, speed_m_s: f64) -> RouteParams {
+        self.tight = Some((plan, speed_m_s * plan.lag_s));
+        self
+    }
+
+    /// The turns this helmsman plans with, in the order the passage plan tries them: the
+    /// plan, then the tight turn; each with its lag's distance, m.
+    pub fn plans(&self) -> Vec<(TurnPlan, f64)> {
+        self.turn
+            .map(|t| (t, self.turn_lead_m))
+            .into_iter()
+            .chain(self.tight)
+            .collect()
     }
 }
 
@@ -215,8 +235,8 @@ pub struct RouteFollower {
     /// Collision avoidance (and the safe speed) acted on, if the settings have it: a
     /// scripted order can turn it off ([`super::script`]).
     pub avoiding: bool,
-    /// In a planned turn: its side (+1 starboard, -1 port) and the heading it turns to, rad.
-    pub turning: Option<(f64, f64)>,
+    /// In a planned turn: its side, the heading it turns to and its arc.
+    pub turning: Option<Turning>,
     /// The planned wheel-over distance of a segment's bend (None: not planned), for the
     /// segment it was worked out for.
     pub wheel_over: Option<(usize, Option<f64>)>,
@@ -298,6 +318,11 @@ impl RouteFollower {
         let pos = [v.state[0], v.state[1]];
         let mut los = p.los;
         if let (Some(plan), None) = (p.turn, self.turning) {
+            // The tight turn where only it fits the bend (super::passage).
+            let (plan, lead_m) = match (self.track.fits(self.segment), p.tight) {
+                (Some(1), Some(tight)) => tight,
+                _ => (plan, p.turn_lead_m),
+            };
             let bend = self.track.bend(self.segment);
             // The wheel-over of this segment's bend, worked out once per segment.
             let wheel_over = match self.wheel_over {
@@ -309,11 +334,18 @@ impl RouteFollower {
                 }
             };
             if let Some(wheel_over) = wheel_over {
-                // A bend the plan sails: its wheel-over, not the guidance's (turn.rs).
+                // A bend the plan sails: its wheel-over, not the guidance's (turn.rs); nor
+                // does the guidance move on to a short join the bend turns past.
                 los.turn_radius_m = 0.0;
-                if crate::fairway::dist(pos, bend.corner) <= wheel_over + p.turn_lead_m {
-                    let heading = self.track.direction_rad(bend.onto);
-                    self.turning = Some((bend.turn_rad.signum(), heading));
+                if bend.onto > self.segment + 1 {
+                    los.acceptance_m = 0.0;
+                }
+                if crate::fairway::dist(pos, bend.corner) <= wheel_over + lead_m {
+                    let (from, to) = (
+                        self.track.direction_rad(self.segment),
+                        self.track.direction_rad(bend.onto),
+                    );
+                    self.turning = Some(Turning::new(bend.corner, from, to, plan));
                     self.segment = bend.onto;
                 }
             }
@@ -342,15 +374,25 @@ impl RouteFollower {
             kd_s: p.kd_s,
             neutral: self.neutral,
         };
-        if let Some((side, target)) = self.turning {
+        if let Some(t) = self.turning {
             // The keeper takes over where it would order its neutral rudder (turn.rs).
-            if side * wrap_pi(target - psi) <= r.abs() * p.kd_s / p.kp {
+            if t.side * wrap_pi(t.heading - psi) <= r.abs() * p.kd_s / p.kp {
                 self.turning = None;
             }
         }
-        v.rudder_order = match (self.turning, p.turn) {
-            (Some((side, _)), Some(plan)) => {
-                plan.rudder_order(side, speed_m_s, r, self.neutral, p.kd_s, v.ship.rudder.max)
+        v.rudder_order = match self.turning {
+            Some(t) => {
+                let error = wrap_pi(t.course(pos, p.los.lookahead_m) - psi);
+                t.plan.rudder_order(
+                    t.side,
+                    speed_m_s,
+                    r,
+                    self.neutral,
+                    p.kd_s,
+                    p.kp,
+                    error,
+                    v.ship.rudder.max,
+                )
             }
             _ => keeper.rudder_order(psi, r, v.ship.rudder.max),
         };
@@ -460,7 +502,8 @@ fn steady(heading_error: f64, r: f64, lu_s: f64) -> bool {
 /// The wheel-over distance before the corner of the bend after segment `k` for a turn on the
 /// plan's radius R, less the lag's distance, m; None if the plan does not sail that bend
 /// (a turn below [`super::turn::MIN_TURN_DEG`], or one the arc cannot make within the legs'
-/// room). On R the arc tangent to both lanes cuts R (sec(turn / 2) - 1) inside their corner;
+/// room). A bend the passage plan found the turn fits ([`super::passage`]) is wheeled over at
+/// R tan(turn / 2). Otherwise, on R the arc tangent to both lanes cuts R (sec(turn / 2) - 1) inside their corner;
 /// where that is more than the room on the inside (the lane's distance to the bottom edge, less
 /// half the beam, on the segment and on the one it turns onto), the wheel-over comes later by
 /// the excess over sin(turn / 2), and the ship ends the turn outside the new lane by
@@ -472,6 +515,10 @@ fn planned_wheel_over(plan: &TurnPlan, track: &Track, k: usize, beam_m: f64) -> 
         return None;
     }
     let half = 0.5 * turn.min(2.0 * 2f64.atan());
+    // A bend the passage plan found the turn fits (super::passage): its tangent point.
+    if track.fits(k).is_some() {
+        return Some(plan.radius_m * half.tan());
+    }
     let inside = usize::from(bend.turn_rad > 0.0);
     let (here, onto) = (track.room_m(k), track.room_m(bend.onto));
     let inner = here[inside].min(onto[inside]) - 0.5 * beam_m;

@@ -39,8 +39,72 @@ use crate::ship::{ModelOptions, Ship};
 
 /// Rudder angle of the planned turn, deg.
 pub const PLAN_RUDDER_DEG: f64 = 25.0;
+/// Rudder angle of a tight turn, deg: the plan for a bend that the plan at
+/// [`PLAN_RUDDER_DEG`] does not fit ([`super::passage`]); at most 5 deg short of the ship's
+/// hard-over.
+pub const TIGHT_RUDDER_DEG: f64 = 30.0;
 /// Smallest turn steered by its rate, deg.
 pub const MIN_TURN_DEG: f64 = 15.0;
+
+/// A planned turn under way: its side, the heading it turns to, and the arc it is steered on
+/// (tangent to the lines before and after the bend, of the plan's radius).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Turning {
+    /// +1 to starboard, -1 to port.
+    pub side: f64,
+    /// The heading turned from and the heading turned to, rad.
+    pub from: f64,
+    pub heading: f64,
+    /// The arc's centre [north, east], m, and its radius, m.
+    pub centre: [f64; 2],
+    pub radius_m: f64,
+    /// The plan the turn is steered by.
+    pub plan: TurnPlan,
+}
+
+impl Turning {
+    /// The turn of the bend at `corner` from direction `from` to direction `to`, rad, on
+    /// `radius_m`: the arc's centre lies R to the inside of the tangent point R tan(turn / 2)
+    /// before the corner.
+    pub fn new(corner: [f64; 2], from: f64, to: f64, plan: TurnPlan) -> Turning {
+        let radius_m = plan.radius_m;
+        let turn = crate::units::wrap_pi(to - from);
+        let side = turn.signum();
+        let t = radius_m * (0.5 * turn.abs()).tan();
+        let w = [corner[0] - t * from.cos(), corner[1] - t * from.sin()];
+        Turning {
+            side,
+            from,
+            heading: to,
+            centre: [
+                w[0] - side * radius_m * from.sin(),
+                w[1] + side * radius_m * from.cos(),
+            ],
+            radius_m,
+            plan,
+        }
+    }
+
+    /// The course to steer at `p` = [north, east]: the arc's direction abeam the ship, turned
+    /// in by atan(e / `lookahead_m`) where the ship is e outside the arc (out by e < 0 where it
+    /// is inside), rad. Abeam a point before the arc's start (a ship wheels over its lag's
+    /// distance early) or after its end, the direction is the line's there, and the arc does
+    /// not pull.
+    pub fn course(&self, p: [f64; 2], lookahead_m: f64) -> f64 {
+        let (dn, de) = (p[0] - self.centre[0], p[1] - self.centre[1]);
+        let tangent = de.atan2(dn) + self.side * std::f64::consts::FRAC_PI_2;
+        let span = self.side * crate::units::wrap_pi(self.heading - self.from);
+        let swept = self.side * crate::units::wrap_pi(tangent - self.from);
+        if swept <= 0.0 {
+            return self.from;
+        }
+        if swept >= span {
+            return self.heading;
+        }
+        let outside = dn.hypot(de) - self.radius_m;
+        tangent + self.side * (outside / lookahead_m).atan()
+    }
+}
 
 /// A ship's planned turn: radius, feed-forward rudder and wheel-over lag.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -64,12 +128,31 @@ impl TurnPlan {
         speed_m_s: f64,
         min_radius_m: f64,
     ) -> Option<TurnPlan> {
+        Self::at_rudder(
+            ship,
+            options,
+            depth_m,
+            speed_m_s,
+            min_radius_m,
+            PLAN_RUDDER_DEG,
+        )
+    }
+
+    /// [`TurnPlan::for_ship`] at `rudder_deg` of rudder.
+    pub fn at_rudder(
+        ship: &Arc<Ship>,
+        options: ModelOptions,
+        depth_m: f64,
+        speed_m_s: f64,
+        min_radius_m: f64,
+        rudder_deg: f64,
+    ) -> Option<TurnPlan> {
         let mut setup = Setup::design(ship.clone());
         setup.options = options;
         setup.depth_m = depth_m;
         setup.speed_m_s = speed_m_s;
         setup.dt_s = 0.5;
-        let t = turning::run(&setup, PLAN_RUDDER_DEG, &Sources::named("turn plan")).ok()?;
+        let t = turning::run(&setup, rudder_deg, &Sources::named("turn plan")).ok()?;
         let r_ss = t.steady_yaw_rate_deg_s.to_radians();
         let radius_m = 0.5 * t.steady_turning_diameter_m;
         if !(r_ss > 0.0 && radius_m.is_finite() && radius_m > min_radius_m) {
@@ -78,7 +161,7 @@ impl TurnPlan {
         let lag_s = (t.time_to_90_deg_change_s - std::f64::consts::FRAC_PI_2 / r_ss).max(0.0);
         Some(TurnPlan {
             radius_m,
-            rudder: PLAN_RUDDER_DEG.to_radians(),
+            rudder: rudder_deg.to_radians(),
             lag_s,
         })
     }
@@ -93,15 +176,36 @@ impl TurnPlan {
         speed_m_s: f64,
         min_radius_m: f64,
     ) -> Option<TurnPlan> {
+        Self::widest_at(
+            ship,
+            options,
+            depths_m,
+            speed_m_s,
+            min_radius_m,
+            PLAN_RUDDER_DEG,
+        )
+    }
+
+    /// [`TurnPlan::widest`] at `rudder_deg` of rudder.
+    pub fn widest_at(
+        ship: &Arc<Ship>,
+        options: ModelOptions,
+        depths_m: &[f64],
+        speed_m_s: f64,
+        min_radius_m: f64,
+        rudder_deg: f64,
+    ) -> Option<TurnPlan> {
         depths_m
             .iter()
-            .filter_map(|&d| TurnPlan::for_ship(ship, options, d, speed_m_s, min_radius_m))
+            .filter_map(|&d| Self::at_rudder(ship, options, d, speed_m_s, min_radius_m, rudder_deg))
             .max_by(|a, b| a.radius_m.total_cmp(&b.radius_m))
     }
 
     /// The rudder order in a turn to `side` (+1 starboard, -1 port) at speed `speed_m_s` and
     /// yaw rate `r`, about the neutral angle `neutral`, with derivative gain `kd_s` (module
-    /// header), rad.
+    /// header), and `kp` times `course_error`, the error to the arc's course
+    /// ([`Turning::course`]), rad.
+    #[allow(clippy::too_many_arguments)]
     pub fn rudder_order(
         &self,
         side: f64,
@@ -109,10 +213,12 @@ impl TurnPlan {
         r: f64,
         neutral: f64,
         kd_s: f64,
+        kp: f64,
+        course_error: f64,
         max: f64,
     ) -> f64 {
         let r_d = side * speed_m_s / self.radius_m;
-        (neutral + side * self.rudder + kd_s * (r_d - r)).clamp(-max, max)
+        (neutral + side * self.rudder + kd_s * (r_d - r) + kp * course_error).clamp(-max, max)
     }
 }
 
@@ -135,13 +241,50 @@ mod tests {
         let both = TurnPlan::widest(&ship, o, &[f64::INFINITY, 1.5 * ship.draught], v, 0.0);
         assert_eq!(both, Some(shallow));
         let r = v / deep.radius_m;
-        let at_rate = deep.rudder_order(1.0, v, r, 0.0, 60.0, 0.6);
+        let at_rate = deep.rudder_order(1.0, v, r, 0.0, 60.0, 2.0, 0.0, 0.6);
         assert!((at_rate - deep.rudder).abs() < 1e-12);
-        let port = deep.rudder_order(-1.0, v, -r, 0.0, 60.0, 0.6);
+        let port = deep.rudder_order(-1.0, v, -r, 0.0, 60.0, 2.0, 0.0, 0.6);
         assert!((port + at_rate).abs() < 1e-12);
         // Turning too slowly: more rudder; too fast: less.
-        assert!(deep.rudder_order(1.0, v, 0.5 * r, 0.0, 60.0, 0.6) > at_rate);
-        assert!(deep.rudder_order(1.0, v, 1.5 * r, 0.0, 60.0, 0.6) < at_rate);
+        assert!(deep.rudder_order(1.0, v, 0.5 * r, 0.0, 60.0, 2.0, 0.0, 0.6) > at_rate);
+        assert!(deep.rudder_order(1.0, v, 1.5 * r, 0.0, 60.0, 2.0, 0.0, 0.6) < at_rate);
+        // Heading short of the arc's course: more rudder.
+        assert!(deep.rudder_order(1.0, v, r, 0.0, 60.0, 2.0, 0.05, 0.6) > at_rate);
+    }
+
+    /// The arc is tangent to both lines: on the line before the bend at the wheel-over point
+    /// its course is the line's direction, on the line after it the new direction; outside the
+    /// arc the course turns in, inside it out; a mirrored bend mirrors the courses.
+    #[test]
+    fn the_arc_of_a_turn_is_tangent_to_both_lines() {
+        let (r, turn) = (400.0, 60f64.to_radians());
+        let plan = TurnPlan {
+            radius_m: r,
+            rudder: 0.4,
+            lag_s: 10.0,
+        };
+        let t = Turning::new([0.0, 0.0], 0.0, turn, plan);
+        let w = [-r * (0.5 * turn).tan(), 0.0];
+        assert!(t.course(w, 200.0).abs() < 1e-9);
+        let e = [
+            r * (0.5 * turn).tan() * turn.cos(),
+            r * (0.5 * turn).tan() * turn.sin(),
+        ];
+        assert!((t.course(e, 200.0) - turn).abs() < 1e-9);
+        // A tenth of the way round, 20 m outside and inside the arc.
+        let at = |out: f64| {
+            let a = 0.1 * turn;
+            let (c, q) = (t.centre, r + out);
+            [c[0] + q * a.sin(), c[1] - q * a.cos()]
+        };
+        assert!((t.course(at(0.0), 200.0) - 0.1 * turn).abs() < 1e-9);
+        assert!(t.course(at(20.0), 200.0) > 0.1 * turn);
+        assert!(t.course(at(-20.0), 200.0) < 0.1 * turn);
+        // Before the arc: the line's direction.
+        assert_eq!(t.course([w[0] - 50.0, w[1]], 200.0), 0.0);
+        let m = Turning::new([0.0, 0.0], 0.0, -turn, plan);
+        let mirror = |p: [f64; 2]| [p[0], -p[1]];
+        assert!((m.course(mirror(at(20.0)), 200.0) + t.course(at(20.0), 200.0)).abs() < 1e-9);
     }
 
     /// The plan's radius converges with the time step of its turning circle.

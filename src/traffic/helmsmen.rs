@@ -1,13 +1,20 @@
 //! The route helmsman's settings of each fleet entry: the traffic's (or the entry's own)
 //! avoidance, for its ship's dimensions, and its turns planned from its turning ability in the
-//! fairway's water ([`crate::helm::turn`]). Worked out once per run and shared by every vessel
-//! of the entry.
+//! fairway's water ([`crate::helm::turn`]); and each entry's passage plan of a route
+//! ([`crate::helm::passage`]). Worked out once per run and shared by every vessel of the
+//! entry.
 
 use std::sync::Arc;
 
 use super::Setup;
+use super::track::route_track_planned;
+use super::transit::LegPart;
+use crate::fairway::route::Route;
+use crate::helm::los::Track;
+use crate::helm::passage::{self, Hull, Passage};
 use crate::helm::route::RouteParams;
-use crate::helm::turn::TurnPlan;
+use crate::helm::turn::{PLAN_RUDDER_DEG, TIGHT_RUDDER_DEG, TurnPlan};
+use crate::water::Waterway;
 
 /// One set of settings per fleet entry, in the fleet's order.
 pub fn route_params(setup: &Setup) -> Vec<Arc<RouteParams>> {
@@ -39,9 +46,78 @@ pub fn route_params(setup: &Setup) -> Vec<Arc<RouteParams>> {
                 params.los.turn_radius_m,
             );
             Arc::new(match plan {
-                Some(plan) => params.with_turn_plan(plan, e.service_speed_m_s),
+                Some(plan) => {
+                    let params = params.with_turn_plan(plan, e.service_speed_m_s);
+                    let max = e.ship.rudder.max.to_degrees();
+                    let rudder = TIGHT_RUDDER_DEG.min(max - 5.0);
+                    let tight = (rudder > PLAN_RUDDER_DEG)
+                        .then(|| {
+                            TurnPlan::widest_at(
+                                &e.ship,
+                                setup.options,
+                                &depths,
+                                e.service_speed_m_s,
+                                0.0,
+                                rudder,
+                            )
+                        })
+                        .flatten();
+                    match tight {
+                        Some(t) => params.with_tight_turn(t, e.service_speed_m_s),
+                        None => params,
+                    }
+                }
                 None => params,
             })
         })
         .collect()
+}
+
+/// The track of `route` (already laid for the ship's beam) for fleet entry `k` with settings
+/// `params`: its passage plan where the entry's turns are planned, and a note for each bend
+/// that does not fit its turn.
+pub fn planned_track(
+    setup: &Setup,
+    route: &Route,
+    k: usize,
+    params: &RouteParams,
+) -> ((Track, Vec<LegPart>), Vec<String>) {
+    let f = &setup.fairway.fairway;
+    let plans = params.plans();
+    let Some(&(plan, _)) = plans.last() else {
+        return (
+            route_track_planned(f, route, &Passage::default()),
+            Vec::new(),
+        );
+    };
+    let ship = &setup.fleet[k].ship;
+    let segs = route.lane_segments(f);
+    let water = Waterway::Fairway(setup.fairway.clone());
+    let hull = Hull {
+        lpp_m: ship.lpp,
+        beam_m: ship.beam,
+        draught_m: ship.draught,
+    };
+    let half = |s: &crate::fairway::lane::LaneSegment| 0.5 * f.legs[s.leg].bottom_width_m;
+    let p = passage::plan(&segs, half, &water, hull, &plans);
+    let notes = p
+        .unfit
+        .iter()
+        .map(|u| {
+            let (a, b) = (
+                &f.legs[segs[u.segment].leg].id,
+                &f.legs[segs[u.segment + 1].leg].id,
+            );
+            format!(
+                "{}: the {:.0} deg bend from leg '{a}' onto '{b}' does not fit its turning \
+                 circle ({:.0} m radius at {:.0} deg of rudder) even with the lane swung wide; \
+                 it sails that bend by line of sight, and may touch a bank there",
+                setup.fleet[k].name,
+                u.turn_deg.abs(),
+                plan.radius_m,
+                plan.rudder.to_degrees()
+            )
+        })
+        .collect();
+    (route_track_planned(f, route, &p), notes)
 }

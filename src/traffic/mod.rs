@@ -123,6 +123,9 @@ pub struct Traffic {
     pub vessel_steps: u64,
     /// The route helmsman's settings of each fleet entry.
     params: Vec<Arc<RouteParams>>,
+    /// The bends some fleet entry's planned turn does not fit ([`helmsmen::planned_track`]),
+    /// each once: warnings for the run's user.
+    pub passage_notes: Vec<String>,
 }
 
 /// An arrival at the front of its queue: its vessel and helmsman, ready to enter, or why it
@@ -183,8 +186,10 @@ impl Traffic {
             ));
         }
         let f = &setup.fairway.fairway;
+        let params = helmsmen::route_params(&setup);
         let mut tracks = BTreeMap::new();
         let mut parts = BTreeMap::new();
+        let mut passage_notes = Vec::new();
         for ((at, s), field) in setup.streams.iter().zip(&setup.stream_fields) {
             for &(to, _) in &s.destinations {
                 let r = route::shortest(f, &f.nodes[*at].id, &f.nodes[to].id, setup.route_cost)
@@ -196,9 +201,17 @@ impl Traffic {
                             "give destinations that the fairway joins to the stream's node",
                         )
                     })?;
-                // Each fleet type's lane by its beam (route::Route::for_beam).
+                // Each fleet type's lane by its beam (route::Route::for_beam), and its
+                // passage plan (helm::passage).
                 for (k, e) in setup.fleet.iter().enumerate() {
-                    let (track, legs) = route_track_parts(f, &r.clone().for_beam(f, e.ship.beam));
+                    let laid = r.clone().for_beam(f, e.ship.beam);
+                    let ((track, legs), notes) =
+                        helmsmen::planned_track(&setup, &laid, k, &params[k]);
+                    for n in notes {
+                        if !passage_notes.contains(&n) {
+                            passage_notes.push(n);
+                        }
+                    }
                     tracks.insert((*at, to, k), Arc::new(track));
                     parts.insert((*at, to, k), Arc::from(legs));
                 }
@@ -225,8 +238,8 @@ impl Traffic {
                 )
             })
             .collect();
-        let params = helmsmen::route_params(&setup);
         Ok(Traffic {
+            passage_notes,
             world,
             waiting: vec![VecDeque::new(); setup.streams.len()],
             setup,

@@ -4,6 +4,7 @@
 
 use crate::fairway::route;
 use crate::helm::los::Track;
+use crate::helm::passage::Passage;
 use crate::helm::reach::Span;
 use crate::units::kn_to_ms;
 
@@ -17,21 +18,45 @@ pub fn route_track(f: &crate::fairway::Fairway, r: &route::Route) -> Track {
 
 /// [`route_track`], with the legs' parts of it in order.
 pub fn route_track_parts(f: &crate::fairway::Fairway, r: &route::Route) -> (Track, Vec<LegPart>) {
-    let (points, legs) = r.track_legs(f);
+    route_track_planned(f, r, &Passage::default())
+}
+
+/// [`route_track_parts`] for a ship's passage plan: its corners swung wide, and each bend
+/// marked with whether the ship's planned turn fits it.
+pub fn route_track_planned(
+    f: &crate::fairway::Fairway,
+    r: &route::Route,
+    passage: &Passage,
+) -> (Track, Vec<LegPart>) {
+    let segs = r.lane_segments(f);
+    let lane = r.lane(f, &passage.swings);
+    let legs: Vec<usize> = lane.on.iter().map(|&j| segs[j].leg).collect();
+    let points = lane.points;
     let speed_limit_m_s = legs
         .iter()
         .map(|&l| f.legs[l].speed_limit_kn.map_or(f64::INFINITY, kn_to_ms))
         .collect();
-    // The lane's room to each bottom edge: the lane lies its offset to starboard of the
-    // centre line.
-    let room_m = legs
+    // The lane's room to each bottom edge, from where its ends lie across the centre line.
+    let room_m = lane
+        .on
         .iter()
-        .map(|&l| {
-            let (half, off) = (0.5 * f.legs[l].bottom_width_m, route::lane_offset_m(f, l));
-            [half + off, half - off]
+        .enumerate()
+        .map(|(k, &j)| {
+            let s = &segs[j];
+            let half = 0.5 * f.legs[s.leg].bottom_width_m;
+            let (o0, o1) = (s.offset_of(points[k]), s.offset_of(points[k + 1]));
+            [half + o0.min(o1), half - o0.max(o1)]
         })
         .collect();
-    let track = Track::new(points, speed_limit_m_s, 0.0).with_room(room_m);
+    let mut fits = vec![None; legs.len()];
+    for (j, &at) in lane.joins.iter().enumerate() {
+        if at > 0 {
+            fits[at - 1] = passage.fits.get(j).copied().flatten();
+        }
+    }
+    let track = Track::new(points, speed_limit_m_s, 0.0)
+        .with_room(room_m)
+        .with_fits(fits);
     // The legs, and those with a meeting rule, each from its first segment's start to its
     // last's end.
     let mut parts: Vec<LegPart> = Vec::new();
@@ -112,6 +137,7 @@ pub fn track_from(t: &Track, along_m: f64, turn_probe_m: f64) -> Track {
     let Some((k, f, cut)) = cut(t, along_m) else {
         return Track::new(t.points.clone(), t.speed_limit_m_s.clone(), turn_probe_m)
             .with_room((0..t.segments()).map(|k| t.room_m(k)).collect())
+            .with_fits((0..t.segments()).map(|k| t.fits(k)).collect())
             .with_spans(t.spans.clone());
     };
     let (a, b) = (t.points[k], t.points[k + 1]);
@@ -129,5 +155,6 @@ pub fn track_from(t: &Track, along_m: f64, turn_probe_m: f64) -> Track {
         .collect();
     Track::new(points, t.speed_limit_m_s[k..].to_vec(), turn_probe_m)
         .with_room((k..t.segments()).map(|j| t.room_m(j)).collect())
+        .with_fits((k..t.segments()).map(|j| t.fits(j)).collect())
         .with_spans(spans)
 }

@@ -1,0 +1,229 @@
+//! A route's lane as a polyline: each centreline segment of its legs offset to starboard by
+//! its lane offset, joined at the corners; and a corner swung wide, where a passage plan
+//! (`helm::passage`) moves the lane to the outside of a bend so that a ship's turn fits the
+//! water.
+//!
+//! Joins ([`Route::lane`]): consecutive offset segments are joined where their lines cross, if
+//! they cross within both segments (the inside of a bend, or a lane that meets the next one
+//! inside both legs). Otherwise (the outside of a bend, or a wide leg's lane running into a
+//! narrower leg's) the corner is cut: the lane leaves the first segment a distance D before its
+//! end and joins the second D after its start, D being the gap between the two ends (at most
+//! half of either segment). So the lane never doubles back across a junction and stays within
+//! both legs' water. A swung corner is joined at the corner its plan gives.
+//!
+//! A swing ([`Swing`]): the lane leaves its offset `taper_m` before the point it is to be
+//! shifted by, reaches the shift there, and keeps it to the corner; after the corner it keeps
+//! the exit's shift to its own point, and comes back over its taper.
+
+use super::route::Route;
+use super::{Fairway, dist};
+
+/// One corner of a route's lane moved to the outside of its bend (module header).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Swing {
+    /// The route's centreline segment (counted over its legs, in order) that ends at the
+    /// corner.
+    pub segment: usize,
+    /// The approach: shift to starboard, m; how far before the segment's end the shifted lane
+    /// is reached, m; the taper before that, m.
+    pub approach: Shift,
+    /// The exit (on the next segment): shift, how far after its start the shifted lane is
+    /// left, and the taper after that.
+    pub exit: Shift,
+    /// Where the shifted lanes' lines cross, [north, east], m.
+    pub corner: [f64; 2],
+}
+
+/// A lane's shift at one end of a centreline segment (see [`Swing`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Shift {
+    /// To starboard of the lane, m.
+    pub by_m: f64,
+    /// From the segment's end (approach) or start (exit) to where the shift is held, m.
+    pub held_from_m: f64,
+    /// The taper's length, m.
+    pub taper_m: f64,
+}
+
+/// A route's centreline segment as its lane sails it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LaneSegment {
+    pub a: [f64; 2],
+    pub b: [f64; 2],
+    pub leg: usize,
+    /// The lane's offset to starboard of the centreline, m.
+    pub offset_m: f64,
+}
+
+impl LaneSegment {
+    /// Unit direction and length.
+    pub fn direction(&self) -> ([f64; 2], f64) {
+        let l = dist(self.a, self.b);
+        (
+            [(self.b[0] - self.a[0]) / l, (self.b[1] - self.a[1]) / l],
+            l,
+        )
+    }
+
+    /// The point `station_m` along the centreline and `offset_m` to starboard of it.
+    pub fn at(&self, station_m: f64, offset_m: f64) -> [f64; 2] {
+        let (d, _) = self.direction();
+        [
+            self.a[0] + d[0] * station_m - d[1] * offset_m,
+            self.a[1] + d[1] * station_m + d[0] * offset_m,
+        ]
+    }
+
+    /// How far to starboard of the centreline point `p` is, m.
+    pub fn offset_of(&self, p: [f64; 2]) -> f64 {
+        let (d, _) = self.direction();
+        -(p[0] - self.a[0]) * d[1] + (p[1] - self.a[1]) * d[0]
+    }
+}
+
+/// A route's lane: its points [north, east], and for each of its segments (points k to k + 1)
+/// the route centreline segment it lies on (an index into [`Route::lane_segments`]).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Lane {
+    pub points: Vec<[f64; 2]>,
+    pub on: Vec<usize>,
+    /// For each corner between centreline segments j and j + 1, the lane point where the
+    /// lane turns there (the first of a cut corner's two).
+    pub joins: Vec<usize>,
+}
+
+impl Route {
+    /// Every centreline segment of the route's legs, in the direction sailed, with its lane
+    /// offset.
+    pub fn lane_segments(&self, f: &Fairway) -> Vec<LaneSegment> {
+        let mut segs = Vec::new();
+        for r in &self.legs {
+            let mut line = f.legs[r.leg].centreline.clone();
+            if !r.forward {
+                line.reverse();
+            }
+            for w in line.windows(2) {
+                segs.push(LaneSegment {
+                    a: w[0],
+                    b: w[1],
+                    leg: r.leg,
+                    offset_m: r.lane_offset_m,
+                });
+            }
+        }
+        segs
+    }
+
+    /// The route's lane with the corners `swings` moved (module header); `swings` in order
+    /// of their segments.
+    pub fn lane(&self, f: &Fairway, swings: &[Swing]) -> Lane {
+        let segs = self.lane_segments(f);
+        // Each segment's own points, start to end, with its swings.
+        let pieces: Vec<Vec<[f64; 2]>> = segs
+            .iter()
+            .enumerate()
+            .map(|(j, s)| {
+                let (_, l) = s.direction();
+                let o = s.offset_m;
+                let mut p = Vec::new();
+                match swings.iter().find(|w| w.segment + 1 == j) {
+                    Some(w) if w.exit.by_m != 0.0 => {
+                        let x = w.exit;
+                        p.push(s.at(0.0, o + x.by_m));
+                        p.push(s.at(x.held_from_m, o + x.by_m));
+                        p.push(s.at(x.held_from_m + x.taper_m, o));
+                    }
+                    _ => p.push(s.at(0.0, o)),
+                }
+                match swings.iter().find(|w| w.segment == j) {
+                    Some(w) if w.approach.by_m != 0.0 => {
+                        let x = w.approach;
+                        p.push(s.at(l - x.held_from_m - x.taper_m, o));
+                        p.push(s.at(l - x.held_from_m, o + x.by_m));
+                        p.push(s.at(l, o + x.by_m));
+                    }
+                    _ => p.push(s.at(l, o)),
+                }
+                p
+            })
+            .collect();
+        let mut lane = Lane::default();
+        let push = |lane: &mut Lane, p: [f64; 2], on: usize| {
+            if lane.points.last().is_none_or(|o| dist(*o, p) > 1e-6) {
+                if !lane.points.is_empty() {
+                    lane.on.push(on);
+                }
+                lane.points.push(p);
+            }
+        };
+        let Some(first) = pieces.first() else {
+            return lane;
+        };
+        push(&mut lane, first[0], 0);
+        for (j, p) in pieces.iter().enumerate() {
+            let n = p.len();
+            for q in &p[1..n - 1] {
+                push(&mut lane, *q, j);
+            }
+            let Some(next) = pieces.get(j + 1) else {
+                push(&mut lane, p[n - 1], j);
+                break;
+            };
+            if let Some(w) = swings.iter().find(|w| w.segment == j) {
+                push(&mut lane, w.corner, j);
+                lane.joins.push(lane.points.len() - 1);
+                continue;
+            }
+            let (a0, a1, b0, b1) = (p[n - 2], p[n - 1], next[0], next[1]);
+            match miter(a0, a1, b0, b1) {
+                Some(m) => {
+                    push(&mut lane, m, j);
+                    lane.joins.push(lane.points.len() - 1);
+                }
+                None => {
+                    let (pa, pb) = cut_corner(a0, a1, b0, b1);
+                    push(&mut lane, pa, j);
+                    lane.joins.push(lane.points.len() - 1);
+                    push(&mut lane, pb, j + 1);
+                }
+            }
+        }
+        lane
+    }
+}
+
+/// Where segment a0-a1 crosses segment b0-b1, if it does (lines within about 0.5 deg of
+/// parallel do not cross).
+fn miter(a0: [f64; 2], a1: [f64; 2], b0: [f64; 2], b1: [f64; 2]) -> Option<[f64; 2]> {
+    if dist(a1, b0) <= 1e-9 {
+        return Some(a1);
+    }
+    let (da, db) = (
+        [a1[0] - a0[0], a1[1] - a0[1]],
+        [b1[0] - b0[0], b1[1] - b0[1]],
+    );
+    let cross = da[0] * db[1] - da[1] * db[0];
+    let scale = (da[0].hypot(da[1])) * (db[0].hypot(db[1]));
+    // Lines within about 0.5 deg of parallel do not meet usefully.
+    if cross.abs() < 1e-2 * scale {
+        return None;
+    }
+    let w = [b0[0] - a0[0], b0[1] - a0[1]];
+    let ta = (w[0] * db[1] - w[1] * db[0]) / cross;
+    let tb = (w[0] * da[1] - w[1] * da[0]) / cross;
+    ((0.0..=1.0).contains(&ta) && (0.0..=1.0).contains(&tb))
+        .then(|| [a0[0] + ta * da[0], a0[1] + ta * da[1]])
+}
+
+/// The corner cut between segments a and b: D before a's end and D after b's start, with D
+/// the gap between the ends, at most half of either segment.
+fn cut_corner(a0: [f64; 2], a1: [f64; 2], b0: [f64; 2], b1: [f64; 2]) -> ([f64; 2], [f64; 2]) {
+    let (la, lb) = (dist(a0, a1), dist(b0, b1));
+    let d = dist(a1, b0).min(0.5 * la).min(0.5 * lb);
+    let fa = d / la;
+    let fb = d / lb;
+    (
+        [a1[0] - fa * (a1[0] - a0[0]), a1[1] - fa * (a1[1] - a0[1])],
+        [b0[0] + fb * (b1[0] - b0[0]), b0[1] + fb * (b1[1] - b0[1])],
+    )
+}

@@ -1,0 +1,362 @@
+//! The passage plan: before a ship sails a route, each bend its planned turn steers
+//! ([`super::turn`]) is checked against the water, and where the turn would not fit, the lane
+//! is swung wide, as a pilot takes a ship into a narrow berth approach from the far side of a
+//! basin.
+//!
+//! A bend fits when the arc of the plan's radius R, tangent to the lane before and after the
+//! bend, keeps the hull [`BEND_CLEARANCE_B`] beams off every bank at each point (sampled every
+//! [`ARC_STEP_DEG`] of the turn, the banks as the world senses them, sloped banks at the keel's
+//! depth). The tangent points are R tan(turn / 2) before and after the corner where the lanes'
+//! lines cross.
+//!
+//! Where the lane's own arc does not fit, the lane is moved to the outside of the bend: on the
+//! approach (which moves the corner back, so the turn starts and ends earlier: a turn into a
+//! narrower leg), on the exit (which moves it on: a turn out of one), or on both; the smallest
+//! shift that fits is taken, in steps of [`SHIFT_STEP_M`], never closer than the clearance to the
+//! other bank. The shifted lane is reached a ship length plus the plan's lag distance before
+//! the wheel-over, over a taper at [`SWING_ANGLE_DEG`], and left a ship length after the turn
+//! ends the same way; a shift whose taper does not fit the segment is not taken.
+//!
+//! A bend that does not fit even so is reported (`Unfit`), and its turn is left to the
+//! route helmsman as before (`route::planned_wheel_over`): it asks for more water than the
+//! ship's turning at the plan's rudder needs, or for tugs.
+//!
+//! Choices (narrows'): a clearance of half a beam (PIANC WG121 (2014) gives bank clearances of
+//! 0.5-1.5 B on straight legs; a bend is sailed once, slowly, with the pilot watching); a
+//! taper at 10 deg (below the 15 deg the planned turns start at, so the heading keeper sails
+//! it); 5 m steps.
+
+use std::f64::consts::PI;
+
+use crate::fairway::lane::{LaneSegment, Shift, Swing};
+use crate::units::wrap_pi;
+use crate::water::Waterway;
+
+use super::turn::{MIN_TURN_DEG, TurnPlan};
+
+/// The hull's clearance to a bank on a bend's arc, beams.
+pub const BEND_CLEARANCE_B: f64 = 0.5;
+/// Angle at which the lane moves out to a swing and back, deg.
+pub const SWING_ANGLE_DEG: f64 = 10.0;
+/// Steps of the lane's shift, m.
+pub const SHIFT_STEP_M: f64 = 5.0;
+/// Spacing of the arc's checked points, deg of heading.
+pub const ARC_STEP_DEG: f64 = 2.0;
+
+/// The ship a passage is planned for.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Hull {
+    pub lpp_m: f64,
+    pub beam_m: f64,
+    pub draught_m: f64,
+}
+
+/// A bend that does not fit the ship's planned turn, even swung wide.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Unfit {
+    /// The centreline segment ending at the bend.
+    pub segment: usize,
+    /// The turn, deg, positive to starboard.
+    pub turn_deg: f64,
+}
+
+/// A route's passage plan: the corners swung wide, which of the ship's turns fits each corner
+/// (one per corner between consecutive centreline segments: an index into the plans it was
+/// made with; None for a bend too gentle to be a planned turn, or one none fits), and the
+/// bends that do not fit.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Passage {
+    pub swings: Vec<Swing>,
+    pub fits: Vec<Option<usize>>,
+    pub unfit: Vec<Unfit>,
+}
+
+/// One candidate: the lanes' offsets on either side of the corner, and the arc between them.
+struct Arc {
+    corner: [f64; 2],
+    /// Stations of the tangent points along the approach and the exit centreline, m.
+    wheel_over_m: f64,
+    end_m: f64,
+}
+
+/// The arc of radius `radius_m` tangent to the approach lane at offset `oa` (to starboard of
+/// `a`'s centreline) and the exit lane at `ob`.
+fn arc(a: &LaneSegment, b: &LaneSegment, oa: f64, ob: f64, radius_m: f64) -> Option<Arc> {
+    let ((da, _), (db, _)) = (a.direction(), b.direction());
+    let (pa, pb) = (a.at(0.0, oa), b.at(0.0, ob));
+    let cross = da[0] * db[1] - da[1] * db[0];
+    if cross.abs() < 1e-6 {
+        return None;
+    }
+    let w = [pb[0] - pa[0], pb[1] - pa[1]];
+    let s = (w[0] * db[1] - w[1] * db[0]) / cross;
+    let corner = [pa[0] + s * da[0], pa[1] + s * da[1]];
+    let half = 0.5 * wrap_pi(db[1].atan2(db[0]) - da[1].atan2(da[0])).abs();
+    let t = radius_m * half.tan();
+    let along_b = (corner[0] - b.a[0]) * db[0] + (corner[1] - b.a[1]) * db[1];
+    Some(Arc {
+        corner,
+        wheel_over_m: s - t,
+        end_m: along_b + t,
+    })
+}
+
+/// Whether the arc keeps the hull off the banks (module header).
+fn arc_clear(
+    water: &Waterway,
+    a: &LaneSegment,
+    oa: f64,
+    arc: &Arc,
+    turn: f64,
+    radius_m: f64,
+    hull: Hull,
+) -> bool {
+    let (da, _) = a.direction();
+    let side = turn.signum();
+    let w = a.at(arc.wheel_over_m, oa);
+    // The centre: R to the inside of the wheel-over point.
+    let centre = [
+        w[0] - side * radius_m * da[1],
+        w[1] + side * radius_m * da[0],
+    ];
+    let h0 = da[1].atan2(da[0]);
+    let n = (turn.abs().to_degrees() / ARC_STEP_DEG).ceil().max(1.0) as usize;
+    let width = hull.beam_m * (1.0 + 2.0 * BEND_CLEARANCE_B);
+    (0..=n).all(|i| {
+        let h = h0 + turn * i as f64 / n as f64;
+        // From the centre back out to the arc: R to the outside of heading h.
+        let p = [
+            centre[0] + side * radius_m * h.sin(),
+            centre[1] - side * radius_m * h.cos(),
+        ];
+        let local = water.sense(p[0], p[1], h);
+        !local.side_on_bank(width, hull.draught_m)
+    })
+}
+
+/// The passage plan of a route's centreline segments `segs` (with their lane offsets) for a
+/// ship `hull` turning on `plans` (each with the distance sailed in its lag, m; tried in
+/// order, the first that fits a bend taken), on `water`; `half_width_m` gives each segment's
+/// half bottom width.
+pub fn plan(
+    segs: &[LaneSegment],
+    half_width_m: impl Fn(&LaneSegment) -> f64,
+    water: &Waterway,
+    hull: Hull,
+    plans: &[(TurnPlan, f64)],
+) -> Passage {
+    let mut out = Passage::default();
+    let tan = SWING_ANGLE_DEG.to_radians().tan();
+    let settle = hull.lpp_m;
+    let edge = (0.5 + BEND_CLEARANCE_B) * hull.beam_m;
+    // How much of each segment's start an exit shift uses, m.
+    let mut used_start = 0.0;
+    for j in 0..segs.len().saturating_sub(1) {
+        let (a, b) = (&segs[j], &segs[j + 1]);
+        let ((da, la), (db, lb)) = (a.direction(), b.direction());
+        let turn = wrap_pi(db[1].atan2(db[0]) - da[1].atan2(da[0]));
+        let used = used_start;
+        used_start = 0.0;
+        if turn.abs() < MIN_TURN_DEG.to_radians() || turn.abs() > PI - 1e-3 {
+            out.fits.push(None);
+            continue;
+        }
+        let side = turn.signum();
+        // Outward shifts: the lane to port for a turn to starboard.
+        let most = |s: &LaneSegment| (side * s.offset_m + half_width_m(s) - edge).max(0.0);
+        let (most_a, most_b) = (most(a), most(b));
+        let try_shift = |r: f64, lead_m: f64, shift_a: f64, shift_b: f64| -> Option<Swing> {
+            let (oa, ob) = (a.offset_m - side * shift_a, b.offset_m - side * shift_b);
+            let c = arc(a, b, oa, ob, r)?;
+            let approach = Shift {
+                by_m: -side * shift_a,
+                held_from_m: la - (c.wheel_over_m - lead_m - settle),
+                taper_m: shift_a / tan,
+            };
+            let exit = Shift {
+                by_m: -side * shift_b,
+                held_from_m: c.end_m + settle,
+                taper_m: shift_b / tan,
+            };
+            let room_a = la - approach.held_from_m - approach.taper_m - used;
+            let room_b = lb - exit.held_from_m - exit.taper_m;
+            if (shift_a > 0.0 && room_a < 0.0) || (shift_b > 0.0 && room_b < 0.0) {
+                return None;
+            }
+            arc_clear(water, a, oa, &c, turn, r, hull).then_some(Swing {
+                segment: j,
+                approach,
+                exit,
+                corner: c.corner,
+            })
+        };
+        let steps = |most: f64| (most / SHIFT_STEP_M).floor() as usize;
+        let (na, nb) = (steps(most_a), steps(most_b));
+        // The lane as it is; then the approach alone, the exit alone, then both, smallest
+        // total shift first.
+        let mut candidates: Vec<(usize, usize)> = vec![(0, 0)];
+        candidates.extend((1..=na).map(|i| (i, 0)));
+        candidates.extend((1..=nb).map(|k| (0, k)));
+        let mut both: Vec<(usize, usize)> = (1..=na)
+            .step_by(2)
+            .flat_map(|i| (1..=nb).step_by(2).map(move |k| (i, k)))
+            .collect();
+        both.sort_by_key(|&(i, k)| (i + k, i));
+        candidates.extend(both);
+        let found = plans.iter().enumerate().find_map(|(n, (plan, lead_m))| {
+            candidates.iter().find_map(|&(i, k)| {
+                let (a, b) = (i as f64 * SHIFT_STEP_M, k as f64 * SHIFT_STEP_M);
+                try_shift(plan.radius_m, *lead_m, a, b).map(|s| (n, i + k, s))
+            })
+        });
+        match found {
+            Some((n, 0, _)) => out.fits.push(Some(n)),
+            Some((n, _, s)) => {
+                out.fits.push(Some(n));
+                if s.exit.by_m != 0.0 {
+                    used_start = s.exit.held_from_m + s.exit.taper_m;
+                }
+                out.swings.push(s);
+            }
+            None => {
+                out.fits.push(None);
+                out.unfit.push(Unfit {
+                    segment: j,
+                    turn_deg: turn.to_degrees(),
+                });
+            }
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use std::sync::Arc;
+
+    use super::*;
+    use crate::fairway::Fairway;
+    use crate::fairway::route::{Cost, shortest};
+    use crate::water::FairwayWater;
+
+    /// A basin 500 m wide and 2 km long (its lane on the centre line, so that mirror bends
+    /// are mirror images), then a one-way approach `width` m wide turning `turn_deg` off it
+    /// (positive to starboard).
+    fn fairway(turn_deg: f64, width: f64) -> Fairway {
+        let t = turn_deg.to_radians();
+        let text = format!(
+            r#"
+[fairway]
+name = "basin"
+[[node]]
+id = "sea"
+kind = "entrance"
+x_m = -2000.0
+y_m = 0.0
+[[node]]
+id = "basin"
+kind = "junction"
+x_m = 0.0
+y_m = 0.0
+[[node]]
+id = "quay"
+kind = "berth"
+x_m = {}
+y_m = {}
+[[leg]]
+id = "basin"
+from = "sea"
+to = "basin"
+bottom_width_m = 500.0
+depth_m = 14.0
+lane_offset_m = 0.0
+[[leg]]
+id = "approach"
+from = "basin"
+to = "quay"
+bottom_width_m = {width}
+depth_m = 14.0
+traffic = "one_way"
+"#,
+            1200.0 * t.cos(),
+            1200.0 * t.sin()
+        );
+        Fairway::parse(&text, "test").unwrap()
+    }
+
+    const HULL: Hull = Hull {
+        lpp_m: 170.0,
+        beam_m: 26.0,
+        draught_m: 8.0,
+    };
+
+    fn plan_of(turn_deg: f64, width: f64, radius_m: f64) -> (Passage, Vec<LaneSegment>, Waterway) {
+        let f = fairway(turn_deg, width);
+        let route = shortest(&f, "sea", "quay", Cost::Distance)
+            .unwrap()
+            .for_beam(&f, HULL.beam_m);
+        let segs = route.lane_segments(&f);
+        let half: Vec<f64> = segs
+            .iter()
+            .map(|s| 0.5 * f.legs[s.leg].bottom_width_m)
+            .collect();
+        let water = Waterway::Fairway(Arc::new(FairwayWater::new(f)));
+        let plan = TurnPlan {
+            radius_m,
+            rudder: 0.44,
+            lag_s: 20.0,
+        };
+        let half_of = |s: &LaneSegment| half[segs.iter().position(|x| x == s).unwrap()];
+        let p = super::plan(&segs, half_of, &water, HULL, &[(plan, 80.0)]);
+        (p, segs, water)
+    }
+
+    /// A 70 deg turn off the basin into a 90 m approach does not fit a 900 m arc from the
+    /// basin's lane: the lane swings to port (the outside) and then it fits; the swung arc is
+    /// clear of the banks where the lane's own was not. The mirrored bend swings the other
+    /// way by as much.
+    #[test]
+    fn a_sharp_turn_into_a_narrow_approach_swings_wide_and_mirrors() {
+        let (p, segs, water) = plan_of(70.0, 90.0, 900.0);
+        assert_eq!(p.fits, vec![Some(0)]);
+        assert!(p.unfit.is_empty());
+        let s = p.swings[0];
+        assert!(s.approach.by_m < 0.0, "{s:?}");
+        let turn = 70f64.to_radians();
+        let (a, b) = (&segs[0], &segs[1]);
+        let own = arc(a, b, a.offset_m, b.offset_m, 900.0).unwrap();
+        assert!(!arc_clear(&water, a, a.offset_m, &own, turn, 900.0, HULL));
+        let (oa, ob) = (a.offset_m + s.approach.by_m, b.offset_m + s.exit.by_m);
+        let swung = arc(a, b, oa, ob, 900.0).unwrap();
+        assert!(arc_clear(&water, a, oa, &swung, turn, 900.0, HULL));
+        // The corner moved back along the basin.
+        assert!(swung.wheel_over_m < own.wheel_over_m);
+        let (m, _, _) = plan_of(-70.0, 90.0, 900.0);
+        let w = m.swings[0];
+        assert!(
+            (w.approach.by_m + s.approach.by_m).abs() < 1e-9,
+            "{w:?} {s:?}"
+        );
+        assert!((w.exit.by_m + s.exit.by_m).abs() < 1e-9);
+        assert!(
+            (w.corner[1] + s.corner[1]).abs() < 1e-6 && (w.corner[0] - s.corner[0]).abs() < 1e-6
+        );
+    }
+
+    /// A 30 deg bend into a 400 m leg fits the lane as it is; a radius that cannot fit
+    /// anywhere is reported, not swung.
+    #[test]
+    fn a_gentle_bend_fits_as_it_is_and_an_impossible_one_is_reported() {
+        let (p, _, _) = plan_of(30.0, 400.0, 400.0);
+        assert_eq!(p.fits, vec![Some(0)]);
+        assert!(p.swings.is_empty());
+        let (q, _, _) = plan_of(70.0, 90.0, 3000.0);
+        assert_eq!(q.fits, vec![None]);
+        assert_eq!(q.unfit.len(), 1);
+        assert!((q.unfit[0].turn_deg - 70.0).abs() < 1e-6);
+        // A bend under the planned turns' smallest is not planned.
+        let (g, _, _) = plan_of(10.0, 400.0, 400.0);
+        assert_eq!(g.fits, vec![None]);
+        assert!(g.unfit.is_empty());
+    }
+}
