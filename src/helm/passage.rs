@@ -32,7 +32,8 @@ use crate::fairway::lane::{LaneSegment, Shift, Swing};
 use crate::units::wrap_pi;
 use crate::water::Waterway;
 
-use super::turn::{MIN_TURN_DEG, TurnPlan};
+use super::turn::{MIN_TURN_DEG, TurnPlan, Turning};
+use crate::fairway::Fairway;
 
 /// The hull's clearance to a bank on a bend's arc, beams.
 pub const BEND_CLEARANCE_B: f64 = 0.5;
@@ -71,17 +72,18 @@ pub struct Passage {
     pub unfit: Vec<Unfit>,
 }
 
-/// One candidate: the lanes' offsets on either side of the corner, and the arc between them.
-struct Arc {
+/// One candidate's arc: the lanes' corner, the turn on it, and the stations of its tangent
+/// points along the approach and the exit centreline, m.
+struct Fillet {
     corner: [f64; 2],
-    /// Stations of the tangent points along the approach and the exit centreline, m.
+    turning: Turning,
     wheel_over_m: f64,
     end_m: f64,
 }
 
-/// The arc of radius `radius_m` tangent to the approach lane at offset `oa` (to starboard of
-/// `a`'s centreline) and the exit lane at `ob`.
-fn arc(a: &LaneSegment, b: &LaneSegment, oa: f64, ob: f64, radius_m: f64) -> Option<Arc> {
+/// The arc of `plan` tangent to the approach lane at offset `oa` (to starboard of `a`'s
+/// centreline) and the exit lane at `ob`.
+fn fillet(a: &LaneSegment, b: &LaneSegment, oa: f64, ob: f64, plan: TurnPlan) -> Option<Fillet> {
     let ((da, _), (db, _)) = (a.direction(), b.direction());
     let (pa, pb) = (a.at(0.0, oa), b.at(0.0, ob));
     let cross = da[0] * db[1] - da[1] * db[0];
@@ -91,56 +93,37 @@ fn arc(a: &LaneSegment, b: &LaneSegment, oa: f64, ob: f64, radius_m: f64) -> Opt
     let w = [pb[0] - pa[0], pb[1] - pa[1]];
     let s = (w[0] * db[1] - w[1] * db[0]) / cross;
     let corner = [pa[0] + s * da[0], pa[1] + s * da[1]];
-    let half = 0.5 * wrap_pi(db[1].atan2(db[0]) - da[1].atan2(da[0])).abs();
-    let t = radius_m * half.tan();
+    let (from, to) = (da[1].atan2(da[0]), db[1].atan2(db[0]));
+    let t = Turning::tangent_m(wrap_pi(to - from), plan.radius_m);
     let along_b = (corner[0] - b.a[0]) * db[0] + (corner[1] - b.a[1]) * db[1];
-    Some(Arc {
+    Some(Fillet {
         corner,
+        turning: Turning::new(corner, from, to, plan),
         wheel_over_m: s - t,
         end_m: along_b + t,
     })
 }
 
 /// Whether the arc keeps the hull off the banks (module header).
-fn arc_clear(
-    water: &Waterway,
-    a: &LaneSegment,
-    oa: f64,
-    arc: &Arc,
-    turn: f64,
-    radius_m: f64,
-    hull: Hull,
-) -> bool {
-    let (da, _) = a.direction();
-    let side = turn.signum();
-    let w = a.at(arc.wheel_over_m, oa);
-    // The centre: R to the inside of the wheel-over point.
-    let centre = [
-        w[0] - side * radius_m * da[1],
-        w[1] + side * radius_m * da[0],
-    ];
-    let h0 = da[1].atan2(da[0]);
+fn arc_clear(water: &Waterway, t: &Turning, hull: Hull) -> bool {
+    let turn = wrap_pi(t.heading - t.from);
     let n = (turn.abs().to_degrees() / ARC_STEP_DEG).ceil().max(1.0) as usize;
     let width = hull.beam_m * (1.0 + 2.0 * BEND_CLEARANCE_B);
     (0..=n).all(|i| {
-        let h = h0 + turn * i as f64 / n as f64;
-        // From the centre back out to the arc: R to the outside of heading h.
-        let p = [
-            centre[0] + side * radius_m * h.sin(),
-            centre[1] - side * radius_m * h.cos(),
-        ];
-        let local = water.sense(p[0], p[1], h);
-        !local.side_on_bank(width, hull.draught_m)
+        let h = t.from + turn * i as f64 / n as f64;
+        let p = t.point_at(h);
+        !water
+            .sense(p[0], p[1], h)
+            .side_on_bank(width, hull.draught_m)
     })
 }
 
 /// The passage plan of a route's centreline segments `segs` (with their lane offsets) for a
 /// ship `hull` turning on `plans` (each with the distance sailed in its lag, m; tried in
-/// order, the first that fits a bend taken), on `water`; `half_width_m` gives each segment's
-/// half bottom width.
+/// order, the first that fits a bend taken), on `water`, the water of fairway `f`.
 pub fn plan(
     segs: &[LaneSegment],
-    half_width_m: impl Fn(&LaneSegment) -> f64,
+    f: &Fairway,
     water: &Waterway,
     hull: Hull,
     plans: &[(TurnPlan, f64)],
@@ -163,11 +146,13 @@ pub fn plan(
         }
         let side = turn.signum();
         // Outward shifts: the lane to port for a turn to starboard.
-        let most = |s: &LaneSegment| (side * s.offset_m + half_width_m(s) - edge).max(0.0);
+        let most = |s: &LaneSegment| {
+            (side * s.offset_m + 0.5 * f.legs[s.leg].bottom_width_m - edge).max(0.0)
+        };
         let (most_a, most_b) = (most(a), most(b));
-        let try_shift = |r: f64, lead_m: f64, shift_a: f64, shift_b: f64| -> Option<Swing> {
+        let try_shift = |plan: TurnPlan, lead_m: f64, shift_a: f64, shift_b: f64| {
             let (oa, ob) = (a.offset_m - side * shift_a, b.offset_m - side * shift_b);
-            let c = arc(a, b, oa, ob, r)?;
+            let c = fillet(a, b, oa, ob, plan)?;
             let approach = Shift {
                 by_m: -side * shift_a,
                 held_from_m: la - (c.wheel_over_m - lead_m - settle),
@@ -183,7 +168,7 @@ pub fn plan(
             if (shift_a > 0.0 && room_a < 0.0) || (shift_b > 0.0 && room_b < 0.0) {
                 return None;
             }
-            arc_clear(water, a, oa, &c, turn, r, hull).then_some(Swing {
+            arc_clear(water, &c.turning, hull).then_some(Swing {
                 segment: j,
                 approach,
                 exit,
@@ -206,7 +191,7 @@ pub fn plan(
         let found = plans.iter().enumerate().find_map(|(n, (plan, lead_m))| {
             candidates.iter().find_map(|&(i, k)| {
                 let (a, b) = (i as f64 * SHIFT_STEP_M, k as f64 * SHIFT_STEP_M);
-                try_shift(plan.radius_m, *lead_m, a, b).map(|s| (n, i + k, s))
+                try_shift(*plan, *lead_m, a, b).map(|s| (n, i + k, s))
             })
         });
         match found {
@@ -235,7 +220,6 @@ mod tests {
     use std::sync::Arc;
 
     use super::*;
-    use crate::fairway::Fairway;
     use crate::fairway::route::{Cost, shortest};
     use crate::water::FairwayWater;
 
@@ -290,24 +274,23 @@ traffic = "one_way"
         draught_m: 8.0,
     };
 
-    fn plan_of(turn_deg: f64, width: f64, radius_m: f64) -> (Passage, Vec<LaneSegment>, Waterway) {
-        let f = fairway(turn_deg, width);
-        let route = shortest(&f, "sea", "quay", Cost::Distance)
-            .unwrap()
-            .for_beam(&f, HULL.beam_m);
-        let segs = route.lane_segments(&f);
-        let half: Vec<f64> = segs
-            .iter()
-            .map(|s| 0.5 * f.legs[s.leg].bottom_width_m)
-            .collect();
-        let water = Waterway::Fairway(Arc::new(FairwayWater::new(f)));
-        let plan = TurnPlan {
+    fn turn_plan(radius_m: f64) -> TurnPlan {
+        TurnPlan {
             radius_m,
             rudder: 0.44,
             lag_s: 20.0,
-        };
-        let half_of = |s: &LaneSegment| half[segs.iter().position(|x| x == s).unwrap()];
-        let p = super::plan(&segs, half_of, &water, HULL, &[(plan, 80.0)]);
+        }
+    }
+
+    fn plan_of(turn_deg: f64, width: f64, radius_m: f64) -> (Passage, Vec<LaneSegment>, Waterway) {
+        let fw = Arc::new(FairwayWater::new(fairway(turn_deg, width)));
+        let f = &fw.fairway;
+        let route = shortest(f, "sea", "quay", Cost::Distance)
+            .unwrap()
+            .for_beam(f, HULL.beam_m);
+        let segs = route.lane_segments(f);
+        let water = Waterway::Fairway(fw.clone());
+        let p = super::plan(&segs, f, &water, HULL, &[(turn_plan(radius_m), 80.0)]);
         (p, segs, water)
     }
 
@@ -322,13 +305,16 @@ traffic = "one_way"
         assert!(p.unfit.is_empty());
         let s = p.swings[0];
         assert!(s.approach.by_m < 0.0, "{s:?}");
-        let turn = 70f64.to_radians();
         let (a, b) = (&segs[0], &segs[1]);
-        let own = arc(a, b, a.offset_m, b.offset_m, 900.0).unwrap();
-        assert!(!arc_clear(&water, a, a.offset_m, &own, turn, 900.0, HULL));
+        let own = fillet(a, b, a.offset_m, b.offset_m, turn_plan(900.0)).unwrap();
+        assert!(!arc_clear(&water, &own.turning, HULL));
         let (oa, ob) = (a.offset_m + s.approach.by_m, b.offset_m + s.exit.by_m);
-        let swung = arc(a, b, oa, ob, 900.0).unwrap();
-        assert!(arc_clear(&water, a, oa, &swung, turn, 900.0, HULL));
+        let swung = fillet(a, b, oa, ob, turn_plan(900.0)).unwrap();
+        assert!(arc_clear(&water, &swung.turning, HULL));
+        // The arc starts on the swung lane at the wheel-over point.
+        let w = a.at(swung.wheel_over_m, oa);
+        let start = swung.turning.point_at(swung.turning.from);
+        assert!(crate::fairway::dist(w, start) < 1e-6);
         // The corner moved back along the basin.
         assert!(swung.wheel_over_m < own.wheel_over_m);
         let (m, _, _) = plan_of(-70.0, 90.0, 900.0);

@@ -193,14 +193,25 @@ impl RouteParams {
         self
     }
 
-    /// The turns this helmsman plans with, in the order the passage plan tries them: the
-    /// plan, then the tight turn; each with its lag's distance, m.
+    /// The turns this helmsman plans with, in the order the passage plan tries them (a
+    /// bend's fit in the track is an index into them: [`Self::plan_for`]): the plan, then the
+    /// tight turn; each with its lag's distance, m.
     pub fn plans(&self) -> Vec<(TurnPlan, f64)> {
         self.turn
             .map(|t| (t, self.turn_lead_m))
             .into_iter()
-            .chain(self.tight)
+            .chain(self.tight.filter(|_| self.turn.is_some()))
             .collect()
+    }
+
+    /// The turn a bend is sailed with: the one its fit names ([`Self::plans`]), or the plan
+    /// where none fits.
+    pub fn plan_for(&self, fit: Option<usize>) -> Option<(TurnPlan, f64)> {
+        let plan = self.turn.map(|t| (t, self.turn_lead_m));
+        match fit {
+            Some(1) => self.tight.or(plan),
+            _ => plan,
+        }
     }
 }
 
@@ -317,12 +328,11 @@ impl RouteFollower {
         let offset_m = avoid.map_or(0.0, |o| o.offset_m);
         let pos = [v.state[0], v.state[1]];
         let mut los = p.los;
-        if let (Some(plan), None) = (p.turn, self.turning) {
-            // The tight turn where only it fits the bend (super::passage).
-            let (plan, lead_m) = match (self.track.fits(self.segment), p.tight) {
-                (Some(1), Some(tight)) => tight,
-                _ => (plan, p.turn_lead_m),
-            };
+        let plan = match self.turning {
+            None => p.plan_for(self.track.fits(self.segment)),
+            Some(_) => None,
+        };
+        if let Some((plan, lead_m)) = plan {
             let bend = self.track.bend(self.segment);
             // The wheel-over of this segment's bend, worked out once per segment.
             let wheel_over = match self.wheel_over {

@@ -55,22 +55,21 @@ pub struct Turning {
     /// The heading turned from and the heading turned to, rad.
     pub from: f64,
     pub heading: f64,
-    /// The arc's centre [north, east], m, and its radius, m.
+    /// The arc's centre [north, east], m (its radius is the plan's).
     pub centre: [f64; 2],
-    pub radius_m: f64,
     /// The plan the turn is steered by.
     pub plan: TurnPlan,
 }
 
 impl Turning {
     /// The turn of the bend at `corner` from direction `from` to direction `to`, rad, on
-    /// `radius_m`: the arc's centre lies R to the inside of the tangent point R tan(turn / 2)
-    /// before the corner.
+    /// the plan's radius R: the arc's centre lies R to the inside of the tangent point
+    /// [`Turning::tangent_m`] before the corner.
     pub fn new(corner: [f64; 2], from: f64, to: f64, plan: TurnPlan) -> Turning {
         let radius_m = plan.radius_m;
         let turn = crate::units::wrap_pi(to - from);
         let side = turn.signum();
-        let t = radius_m * (0.5 * turn.abs()).tan();
+        let t = Self::tangent_m(turn, radius_m);
         let w = [corner[0] - t * from.cos(), corner[1] - t * from.sin()];
         Turning {
             side,
@@ -80,9 +79,24 @@ impl Turning {
                 w[0] - side * radius_m * from.sin(),
                 w[1] + side * radius_m * from.cos(),
             ],
-            radius_m,
             plan,
         }
+    }
+
+    /// From a bend's corner to either tangent point of its arc, for a turn of `turn` rad on
+    /// `radius_m`: R tan(|turn| / 2), m.
+    pub fn tangent_m(turn: f64, radius_m: f64) -> f64 {
+        radius_m * (0.5 * turn.abs()).tan()
+    }
+
+    /// The arc's point where the ship heads `h`, rad: R to the outside of the centre across
+    /// that heading.
+    pub fn point_at(&self, h: f64) -> [f64; 2] {
+        let r = self.plan.radius_m;
+        [
+            self.centre[0] + self.side * r * h.sin(),
+            self.centre[1] - self.side * r * h.cos(),
+        ]
     }
 
     /// The course to steer at `p` = [north, east]: the arc's direction abeam the ship, turned
@@ -101,7 +115,7 @@ impl Turning {
         if swept >= span {
             return self.heading;
         }
-        let outside = dn.hypot(de) - self.radius_m;
+        let outside = dn.hypot(de) - self.plan.radius_m;
         tangent + self.side * (outside / lookahead_m).atan()
     }
 }

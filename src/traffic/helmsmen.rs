@@ -84,7 +84,8 @@ pub fn planned_track(
 ) -> ((Track, Vec<LegPart>), Vec<String>) {
     let f = &setup.fairway.fairway;
     let plans = params.plans();
-    let Some(&(plan, _)) = plans.last() else {
+    // The tightest turn tried, for the notes.
+    let Some(&(tightest, _)) = plans.last() else {
         return (
             route_track_planned(f, route, &Passage::default()),
             Vec::new(),
@@ -98,8 +99,7 @@ pub fn planned_track(
         beam_m: ship.beam,
         draught_m: ship.draught,
     };
-    let half = |s: &crate::fairway::lane::LaneSegment| 0.5 * f.legs[s.leg].bottom_width_m;
-    let p = passage::plan(&segs, half, &water, hull, &plans);
+    let p = passage::plan(&segs, f, &water, hull, &plans);
     let notes = p
         .unfit
         .iter()
@@ -114,8 +114,8 @@ pub fn planned_track(
                  it sails that bend by line of sight, and may touch a bank there",
                 setup.fleet[k].name,
                 u.turn_deg.abs(),
-                plan.radius_m,
-                plan.rudder.to_degrees()
+                tightest.radius_m,
+                tightest.rudder.to_degrees()
             )
         })
         .collect();
