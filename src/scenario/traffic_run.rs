@@ -230,14 +230,14 @@ fn opt(x: Option<f64>) -> String {
 /// One row per arrival.
 pub fn transits_csv(t: &Traffic) -> String {
     let mut s = String::from(
-        "vessel,id,ship,from,to,status,due_s,entered_s,arrived_s,wait_s,transit_s,ideal_s,route_m,min_ukc_m,max_squat_m,max_cross_track_m,max_rudder_deg\n",
+        "vessel,id,ship,from,to,status,due_s,entered_s,arrived_s,wait_s,transit_s,ideal_s,route_m,min_ukc_m,max_squat_m,max_cross_track_m,max_off_lane_of_width,max_rudder_deg\n",
     );
     for r in &t.transits {
         let wait = r.wait_s();
         let transit = r.entered_s.zip(r.arrived_s).map(|(e, a)| a - e);
         let _ = writeln!(
             s,
-            "{},{},{},{},{},{},{:.1},{},{},{},{},{:.1},{:.1},{},{:.4},{:.2},{:.2}",
+            "{},{},{},{},{},{},{:.1},{},{},{},{},{:.1},{:.1},{},{:.4},{:.2},{:.3},{:.2}",
             r.vessel,
             r.id.map_or(String::new(), |i| i.to_string()),
             r.ship,
@@ -258,6 +258,7 @@ pub fn transits_csv(t: &Traffic) -> String {
             },
             r.max_squat_m,
             r.max_cross_track_m,
+            r.max_off_lane_of_width,
             r.max_rudder_deg
         );
     }

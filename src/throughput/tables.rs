@@ -140,6 +140,7 @@ pub const TRANSIT_COLUMNS: &[(&str, Kind)] = &[
     ("max_squat_m", F),
     ("min_bank_m", F),
     ("max_cross_track_m", F),
+    ("max_off_lane_of_width", F),
     ("max_rudder_deg", F),
     ("max_drift_deg", F),
     ("groundings", I),
@@ -324,6 +325,7 @@ pub fn transits(study: &Study) -> Table {
             let bank = t.min_bank_m.is_finite();
             r.f("min_bank_m", if bank { t.min_bank_m } else { f64::NAN });
             r.f("max_cross_track_m", t.max_cross_track_m);
+            r.f("max_off_lane_of_width", t.max_off_lane_of_width);
             r.f("max_rudder_deg", t.max_rudder_deg);
             r.f("max_drift_deg", t.max_drift_deg);
             r.i("groundings", n[0] as i64);

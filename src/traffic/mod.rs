@@ -507,7 +507,12 @@ impl Traffic {
                 t.min_bank_m = t.min_bank_m.min(b.distance_to_toe_m - 0.5 * v.ship.beam);
             }
             if let Some(r) = h.route() {
-                t.max_cross_track_m = t.max_cross_track_m.max(r.cross_track_m.abs());
+                let off = track::off_lane_m(&r.track, r.segment, [v.state[0], v.state[1]]);
+                t.max_cross_track_m = t.max_cross_track_m.max(off);
+                if let Some(p) = &part {
+                    let share = off / fw.legs[p.leg].bottom_width_m;
+                    t.max_off_lane_of_width = t.max_off_lane_of_width.max(share);
+                }
                 let reach = r.reach.claim.filter(|c| c.waited).map(|c| {
                     let span = &r.track.spans[c.span];
                     let leg = &fw.legs[span.leg];

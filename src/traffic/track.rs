@@ -103,6 +103,18 @@ pub fn route_track_planned(
     (track.with_spans(spans), parts)
 }
 
+/// How far `p` = [north, east] is off the lane of track `t`, m: the distance to its nearest
+/// point on segment `k`, the next one, or the two before it (a ship in a bend is measured to
+/// the lines it turns between, not only to the segment its helmsman has switched to; a
+/// planned turn switches past the short join at a node, so the line it turns from is two
+/// back).
+pub fn off_lane_m(t: &Track, k: usize, p: [f64; 2]) -> f64 {
+    let last = t.segments().saturating_sub(1);
+    (k.saturating_sub(2)..=(k + 1).min(last))
+        .map(|j| crate::fairway::point_segment(p, t.points[j], t.points[j + 1]))
+        .fold(f64::INFINITY, f64::min)
+}
+
 /// The time to sail a track at `speed` held to each segment's limit, s.
 pub fn ideal_time_s(t: &Track, speed: f64) -> f64 {
     (0..t.segments())
@@ -157,4 +169,27 @@ pub fn track_from(t: &Track, along_m: f64, turn_probe_m: f64) -> Track {
         .with_room((k..t.segments()).map(|j| t.room_m(j)).collect())
         .with_fits((k..t.segments()).map(|j| t.fits(j)).collect())
         .with_spans(spans)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// North 1 km, a 20 m join, then east: a point on the lane is 0 off it; a ship still on
+    /// the first line after its helmsman switched past the join (segment 2) is measured to
+    /// that line; a point 30 m off the last line, on either side, is 30 m off.
+    #[test]
+    fn off_the_lane_is_measured_to_the_lines_a_bend_turns_between() {
+        let t = Track::new(
+            vec![[0.0, 0.0], [1000.0, 0.0], [1000.0, 20.0], [1000.0, 1000.0]],
+            vec![f64::INFINITY; 3],
+            0.0,
+        );
+        assert!(off_lane_m(&t, 0, [500.0, 0.0]).abs() < 1e-9);
+        assert!((off_lane_m(&t, 2, [900.0, 5.0]) - 5.0).abs() < 1e-9);
+        for side in [-1.0, 1.0] {
+            let d = off_lane_m(&t, 2, [1000.0 + side * 30.0, 500.0]);
+            assert!((d - 30.0).abs() < 1e-9, "{d}");
+        }
+    }
 }

@@ -110,8 +110,10 @@ pub struct Transit {
     pub max_squat_m: f64,
     /// Least distance from its side to a bank's toe, m (infinite: no bank in range).
     pub min_bank_m: f64,
-    /// Largest distance off its lane, m.
+    /// Largest distance off its lane, m (to the lane's polyline: [`super::track::off_lane_m`]).
     pub max_cross_track_m: f64,
+    /// Largest distance off its lane as a share of the bottom width of the leg it was on.
+    pub max_off_lane_of_width: f64,
     pub max_rudder_deg: f64,
     pub max_drift_deg: f64,
     pub stranded: bool,
@@ -157,6 +159,7 @@ impl Transit {
             max_squat_m: 0.0,
             min_bank_m: f64::INFINITY,
             max_cross_track_m: 0.0,
+            max_off_lane_of_width: 0.0,
             max_rudder_deg: 0.0,
             max_drift_deg: 0.0,
             stranded: false,
