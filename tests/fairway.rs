@@ -552,3 +552,47 @@ fn edges_of_the_geometry_and_the_files() {
     let e = geojson_file::parse(&off_globe, "o.geojson").unwrap_err();
     assert_eq!(e.field, "origin");
 }
+
+/// The bundled river: its bends are the angles its README gives (25, 40 and 55 deg, 40 at the
+/// arm), its routes run sea to either quay along the legs' lengths, and quay to quay through
+/// the fork.
+#[test]
+fn the_bundled_river_has_the_bends_and_routes_it_is_drawn_with() {
+    let f = Fairway::load(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/fairways/river/fairway.toml"
+    )))
+    .unwrap();
+    let heading = |id: &str| {
+        let l = &f.legs[f.legs.iter().position(|l| l.id == id).unwrap()];
+        let (a, b) = (l.centreline[0], l.centreline[l.centreline.len() - 1]);
+        (b[1] - a[1]).atan2(b[0] - a[0]).to_degrees()
+    };
+    let bend = |from: &str, to: &str| {
+        let d = heading(to) - heading(from);
+        (d + 540.0) % 360.0 - 180.0
+    };
+    for (from, to, deg) in [
+        ("lower-reach", "middle-reach", 25.0),
+        ("middle-reach", "upper-reach", 40.0),
+        ("upper-reach", "east-approach", 55.0),
+        ("middle-reach", "north-approach", -40.0),
+    ] {
+        assert!(
+            (bend(from, to) - deg).abs() < 0.1,
+            "{from} -> {to}: {}",
+            bend(from, to)
+        );
+    }
+    let east = shortest(&f, "sea", "quay-east", Cost::Distance).unwrap();
+    assert!((east.length_m - 7300.0).abs() < 1.0, "{}", east.length_m);
+    let north = shortest(&f, "sea", "quay-north", Cost::Distance).unwrap();
+    assert!((north.length_m - 5700.0).abs() < 1.0, "{}", north.length_m);
+    assert_eq!(
+        shortest(&f, "quay-east", "quay-north", Cost::Distance)
+            .unwrap()
+            .legs
+            .len(),
+        3
+    );
+}
