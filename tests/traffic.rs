@@ -533,3 +533,66 @@ to = [{{ node = "sea" }}]
     }
     assert!(waited > 0 && went > 0, "waited {waited}, went {went}");
 }
+
+/// A berth-to-berth shift through the 125 deg turn at the basin, which a feeder's turning
+/// circle does not fit in the 90 m berth arms (a shift made with tugs), is refused by
+/// default, naming the stream, the ship and the bend; `unfit_bends = "sail"` sails it with
+/// a warning. A stream whose fleet leaves the feeder out is not refused.
+#[test]
+fn a_route_through_a_bend_the_ship_cannot_turn_is_refused_unless_asked_to_sail_it() {
+    let text = |helm: &str, fleet: &str| {
+        format!(
+            r#"
+[scenario]
+name = "shift"
+dt_s = 0.2
+duration_s = 10.0
+[water]
+fairway = "fairway.geojson"
+[traffic]
+route_by = "time"
+{helm}
+[[traffic.fleet]]
+ship = "feeder"
+speed_kn = 11.0
+[[traffic.fleet]]
+ship = "inland-small"
+speed_kn = 7.0
+[[traffic.arrivals]]
+at = "berth-2"
+times_s = [0.0]
+to = [{{ node = "berth-1" }}]
+{fleet}
+"#
+        )
+    };
+    let e = input_error(&text("", ""));
+    assert_eq!(e.field, "traffic.arrivals[0].to");
+    for want in [
+        "feeder",
+        "125 deg bend",
+        "'berth-2' onto 'berth-1'",
+        "berth-2' to 'berth-1'",
+    ] {
+        assert!(e.problem.contains(want), "{want}: {}", e.problem);
+    }
+    assert!(e.fix.contains("unfit_bends = \"sail\""), "{}", e.fix);
+    let sail = harbour(&text("[traffic.helm]\nunfit_bends = \"sail\"", ""))
+        .unwrap()
+        .prepare_traffic()
+        .unwrap();
+    assert_eq!(sail.passage_notes.len(), 1, "{:?}", sail.passage_notes);
+    assert!(sail.passage_notes[0].contains("sails that bend by line of sight"));
+    let small = harbour(&text("", "fleet = [\"inland-small\"]"))
+        .unwrap()
+        .prepare_traffic()
+        .unwrap();
+    assert!(small.passage_notes.is_empty(), "{:?}", small.passage_notes);
+    // A misspelt choice names the field.
+    assert!(
+        harbour(&text("[traffic.helm]\nunfit_bends = \"tow\"", ""))
+            .unwrap_err()
+            .to_string()
+            .contains("unfit_bends")
+    );
+}

@@ -6,11 +6,13 @@
 
 Every ship sails alone, at its speed, from every end of the fairway (its entrances, berths,
 anchorages, and any node on one leg only) to every other end it can reach (one-way legs
-counted one way), with the route helmsman and the run's defaults. Each line gives the transit's
-status, its bank contacts and groundings, and how far it was off its lane: the largest
-distance (m) and the largest share of the bottom width of the leg it was on (the transit
-table's max_off_lane_of_width). The last line counts the transits that arrived with no bank
-contact or grounding and within a quarter of each leg's width. The exit code is 0 whatever the
+counted one way), with the route helmsman and the run's defaults. A route with a bend the
+ship cannot turn through is refused by narrows (`[traffic.helm] unfit_bends`) and counted
+apart. Each line gives the transit's status, its bank contacts and groundings, and how far
+it was off its path (its lane, and the arc of each planned turn): the largest distance (m)
+and the largest share of the bottom width of the leg it was on (the transit table's
+max_off_lane_of_width). The last line counts the transits that arrived with no bank contact
+or grounding and within a quarter of each leg's width. The exit code is 0 whatever the
 outcome (a measurement, not a test); 2 for bad arguments.
 """
 
@@ -84,6 +86,8 @@ to = [{{ node = "{to}" }}]
     )
     if run.returncode == 2 and "cannot be reached" in run.stderr:
         return None
+    if run.returncode == 2 and "does not fit its turning circle" in run.stderr:
+        return {"status": "refused", "why": run.stderr.strip().splitlines()[0]}
     if run.returncode != 0:
         return {"status": f"error ({run.stderr.strip().splitlines()[-1]})"}
     row = next(csv.DictReader(open(os.path.join(out, "transits.csv"))))
@@ -111,7 +115,7 @@ def main():
             p.error(f"--ship {s}: give NAME:KN, for example thesis:10")
     nodes, legs = fairway_graph(a.narrows, a.fairway)
     places = ends(nodes, legs)
-    total = good = 0
+    total = good = refused = 0
     with tempfile.TemporaryDirectory() as work:
         for ship, kn in ships:
             for origin in places:
@@ -120,6 +124,10 @@ def main():
                         continue
                     r = sail(a.narrows, a.fairway, ship, kn, origin, to, a.helm, a.duration_s, work)
                     if r is None:
+                        continue
+                    if r["status"] == "refused":
+                        refused += 1
+                        print(f"{ship} {kn} kn {origin} -> {to}: refused ({r['why']})")
                         continue
                     total += 1
                     if "max_off_lane_of_width" not in r:
@@ -135,7 +143,10 @@ def main():
                     )
                     for w in r["warnings"]:
                         print(f"    {w}")
-    print(f"{good} of {total} transits arrived with no bank contact or grounding, within a quarter of each leg's width")
+    print(
+        f"{good} of {total} transits arrived with no bank contact or grounding, within a quarter of each "
+        f"leg's width ({refused} routes refused: a bend the ship cannot turn through)"
+    )
 
 
 if __name__ == "__main__":

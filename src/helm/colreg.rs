@@ -18,7 +18,10 @@
 //!   room to port of its lane holds the passing distance (plus a beam) and the passing
 //!   distance again, for a ship that may come the other way while it is out of its lane
 //!   (a choice: the helmsman does not see far enough ahead to know the reach is clear of
-//!   oncoming ships for the whole pass), it passes on the other
+//!   oncoming ships for the whole pass), and where its lane runs straight, with no less room,
+//!   for the whole of the pass at its speed (a pilot does not overtake into a bend or a
+//!   narrowing; the pass takes the time to come up the range and two lengths more at the
+//!   closing speed), it passes on the other
 //!   ship's port side, the agreement of rule 34(c) taken as given (the decision is logged as
 //!   the signal), and holds that move until it is well past (the time to close the range and
 //!   two of its own lengths more at the speed it closes at, and `clear_s`). Where the reach is too narrow it does not pass: the keeping of
@@ -192,6 +195,15 @@ pub struct Own {
     /// The least lateral distance to a ship alongside on each side, [port, starboard], m
     /// ([`crate::world::Felt::alongside_m`]).
     pub alongside_m: [f64; 2],
+    /// How far ahead its lane runs straight with no less room to port, m (infinite: no
+    /// route): an overtaking ship passes only where the whole pass fits in it.
+    pub straight_ahead_m: f64,
+}
+
+/// How long a ship overtaking at `cpa` takes to pass, s: to come up the range and two of its
+/// lengths `length_m` more (a length clear ahead) at the speed it closes at.
+fn pass_s(cpa: &super::threat::Cpa, length_m: f64) -> f64 {
+    (cpa.range_m + 2.0 * length_m) / cpa.relative_speed_m_s.max(0.1)
 }
 
 /// A helmsman's avoidance state, from step to step.
@@ -309,13 +321,13 @@ impl Avoider {
                 // agreement (rule 9(e), the signals of rule 34(c)), on the other's port side,
                 // held until it is passed (about as long again as it takes to come up).
                 Role::Overtaking
-                    if room(Side::Port) - at >= abreast + a.threat.passing_distance_m =>
+                    if room(Side::Port) - at >= abreast + a.threat.passing_distance_m
+                        && (self.overtaking()
+                            || own.speed_m_s * pass_s(&t.cpa, a.length_m)
+                                <= own.straight_ahead_m) =>
                 {
                     self.target_m = -abreast;
-                    // Passed when it has come up the range and two of its lengths more (a
-                    // length clear ahead) at the speed it closes at.
-                    let closing = t.cpa.relative_speed_m_s.max(0.1);
-                    let passed = now_s + (t.cpa.range_m + 2.0 * a.length_m) / closing + a.clear_s;
+                    let passed = now_s + pass_s(&t.cpa, a.length_m) + a.clear_s;
                     self.hold_until_s = self.hold_until_s.max(passed);
                     rule = "rule 13, 34(c)(i)";
                 }
@@ -439,6 +451,7 @@ mod tests {
 
     fn own(cross_track_m: f64) -> Own {
         Own {
+            straight_ahead_m: f64::INFINITY,
             beam_m: 26.0,
             cross_track_m,
             speed_m_s: 5.0,
@@ -588,5 +601,22 @@ mod tests {
         let o = Avoider::default().orders(&a, Some(seen), &open_water, &own(0.0), 0.0, 1.0, &mut d);
         assert_eq!(o.hold_back, None);
         assert!(o.offset_m < 0.0);
+        // With the room, but a bend ahead before the pass is done: it holds back. The pass
+        // takes (600 + 2 x 120) / 3 = 280 s, 1,400 m at 5 m/s.
+        let bend = |m: f64| Own {
+            straight_ahead_m: m,
+            ..own(0.0)
+        };
+        let o =
+            Avoider::default().orders(&a, Some(seen), &open_water, &bend(1300.0), 0.0, 1.0, &mut d);
+        assert_eq!(o.hold_back, Some((600.0, 3.0)));
+        let o =
+            Avoider::default().orders(&a, Some(seen), &open_water, &bend(1500.0), 0.0, 1.0, &mut d);
+        assert_eq!(o.hold_back, None);
+        // Once passing, it goes on past the bend's approach (it does not break off halfway).
+        let mut passing = Avoider::default();
+        passing.orders(&a, Some(seen), &open_water, &own(0.0), 0.0, 1.0, &mut d);
+        let o = passing.orders(&a, Some(seen), &open_water, &bend(100.0), 1.0, 1.0, &mut d);
+        assert_eq!(o.hold_back, None);
     }
 }

@@ -17,6 +17,7 @@ pub mod passage;
 pub mod pd;
 pub mod reach;
 pub mod route;
+pub mod route_settings;
 pub mod safe_speed;
 pub mod script;
 pub mod speed;

@@ -9,10 +9,13 @@
 //! reach's speed rather than braking inside it.
 //!
 //! Keeping distance (car following, the least a traffic needs before collision avoidance):
-//! with a vessel ahead in its lane going its way, the desired speed is at most
-//! u_ahead + (gap - g_min) / T, with g_min = [`RouteHelmSpec::follow_gap_l`] ship lengths
-//! (2.5 L by default) and T = [`RouteHelmSpec::follow_time_s`] (120 s), never below zero: it
-//! closes a larger gap slowly and opens a smaller one.
+//! with a vessel ahead in its lane, the desired speed is at most u_ahead + v(gap - g_min),
+//! with g_min = [`RouteHelmSpec::follow_gap_l`] ship lengths (2.5 L by default): closing,
+//! v(d) = min(d / T, sqrt(2 a d)), T = [`RouteHelmSpec::follow_time_s`] (120 s) and a the
+//! planned deceleration of the stop before a reach ([`reach::stop_speed_m_s`]), so that it
+//! starts to slow for a ship stopped ahead as far off as it needs to take its speed off
+//! without a crash stop; opening a smaller gap, or closing on an oncoming ship, (gap - g_min)
+//! / T; never below zero ([`follow_speed_m_s`]).
 //!
 //! Over these, in this order, each only lowering the desired speed: collision avoidance's
 //! move and give-way speed ([`super::colreg`]), the stop before a reach it may not enter yet
@@ -21,198 +24,22 @@
 
 use std::sync::Arc;
 
-use serde::{Deserialize, Serialize};
-
 use super::Behaviour;
-use super::colreg::{Avoidance, AvoidanceSpec, Avoider, Own};
+use super::colreg::{Avoider, Own};
 use super::decision::Decision;
-use super::los::{Los, Track};
-use super::nomoto::Gains;
+use super::los::Track;
 use super::pd::HeadingKeeper;
 use super::reach::{self, ReachKeeper};
 use super::safe_speed::{STEERAGE_M_S, crowd_speed_cap, safe_speed_cap};
 use super::speed::{self, SpeedPi};
 use super::threat::Role;
-use super::turn::{TurnPlan, Turning};
+use super::turn::Turning;
 use crate::ship::Vessel;
 use crate::units::wrap_pi;
 use crate::world::Felt;
 use crate::world::pairs::Ahead;
 
-/// The route helmsman's settings, as a traffic scenario gives them (`[traffic.helm]`).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RouteHelmSpec {
-    /// Lookahead distance of the guidance, ship lengths.
-    #[serde(default = "two")]
-    pub lookahead_l: f64,
-    /// Waypoint acceptance radius, ship lengths.
-    #[serde(default = "two")]
-    pub acceptance_l: f64,
-    /// Turning radius for the wheel-over point before a turn, ship lengths.
-    #[serde(default = "three")]
-    pub turn_radius_l: f64,
-    /// Heading keeper's proportional gain, rad/rad. Unset (with `kd_s` unset), the gains are
-    /// designed from each ship's own steering ([`super::nomoto`]); given, they are fixed, with
-    /// [`FIXED_KP`] and [`FIXED_KD_S`] for the one not given.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub kp: Option<f64>,
-    /// Heading keeper's derivative gain, s (see `kp`).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub kd_s: Option<f64>,
-    /// Integral gain kappa of the integral line-of-sight guidance ([`super::los`]); 0, the
-    /// default, for the plain lookahead law.
-    #[serde(default)]
-    pub los_integral: f64,
-    /// Speed controller's integral time, s.
-    #[serde(default = "default_ti")]
-    pub speed_ti_s: f64,
-    /// Distance ahead at which a lower speed limit is taken up, ship lengths.
-    #[serde(default = "default_slow_down")]
-    pub slow_down_l: f64,
-    /// Smallest gap kept to a vessel ahead in the lane, ship lengths.
-    #[serde(default = "default_follow_gap")]
-    pub follow_gap_l: f64,
-    /// Time over which a gap is closed or opened, s.
-    #[serde(default = "default_follow_time")]
-    pub follow_time_s: f64,
-    /// Collision avoidance ([`super::colreg`]).
-    #[serde(default)]
-    pub avoidance: AvoidanceSpec,
-}
-
-fn default_follow_time() -> f64 {
-    120.0
-}
-
-/// Choice: 2.5 L, stern to bow. A ship following at 2 L has the other's midship 3 L ahead, on
-/// the edge of Fujii's harbour domain (3 L ahead: [`crate::interaction::ship_ship::domain`]),
-/// and logs a near miss for the whole of the following.
-fn default_follow_gap() -> f64 {
-    2.5
-}
-
-fn two() -> f64 {
-    2.0
-}
-fn three() -> f64 {
-    3.0
-}
-/// Route helmsman's fixed heading gains, for a ship whose steering gives no design (one
-/// directionally unstable at its speed: [`super::nomoto`]) and for a `kp` or `kd_s` not given
-/// beside the other: Kp = 2 and Kd = 60 s, stiffer than the thesis's heading keeper ([`pd`]: 1
-/// and 20 s, for 2 m/s on a straight course). A choice: with the thesis ship at 4-12 kn, 1 and
-/// 20 s swing +-15 m about the lane with a period of minutes, enough to touch the quay of a
-/// 90 m berth; 2 and 40-80 s bring it into every berth of the bundled harbour.
-pub const FIXED_KP: f64 = 2.0;
-pub const FIXED_KD_S: f64 = 60.0;
-fn default_ti() -> f64 {
-    speed::DEFAULT_TI_S
-}
-fn default_slow_down() -> f64 {
-    8.0
-}
-
-impl Default for RouteHelmSpec {
-    fn default() -> Self {
-        RouteHelmSpec {
-            lookahead_l: two(),
-            acceptance_l: two(),
-            turn_radius_l: three(),
-            kp: None,
-            kd_s: None,
-            los_integral: 0.0,
-            speed_ti_s: default_ti(),
-            slow_down_l: default_slow_down(),
-            follow_gap_l: default_follow_gap(),
-            follow_time_s: default_follow_time(),
-            avoidance: AvoidanceSpec::default(),
-        }
-    }
-}
-
-/// A route helmsman's settings for one ship length, in SI units: shared by every vessel of
-/// a fleet entry (they are the same for all of them).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct RouteParams {
-    pub los: Los,
-    /// The heading keeper's gains: designed for the ship ([`super::nomoto`]) or fixed.
-    pub gains: Gains,
-    pub speed_ti_s: f64,
-    pub slow_down_m: f64,
-    pub follow_gap_m: f64,
-    pub follow_time_s: f64,
-    /// Collision avoidance, if on.
-    pub avoidance: Option<Avoidance>,
-    /// Turns planned from the ship's turning ability ([`super::turn`]); without one, turns
-    /// are steered by the heading keeper on the line-of-sight course.
-    pub turn: Option<TurnPlan>,
-    /// With a plan: the distance the ship sails in the plan's lag, m.
-    pub turn_lead_m: f64,
-    /// The tight turn ([`super::turn::TIGHT_RUDDER_DEG`]) for a bend the plan does not fit
-    /// ([`super::passage`]), and its lag's distance, m.
-    pub tight: Option<(TurnPlan, f64)>,
-}
-
-impl RouteParams {
-    /// The settings of `spec` for a ship of length `lpp` m, beam `beam` m and draught
-    /// `draught` m.
-    pub fn new(spec: &RouteHelmSpec, lpp: f64, beam: f64, draught: f64) -> RouteParams {
-        RouteParams {
-            los: Los {
-                lookahead_m: spec.lookahead_l * lpp,
-                acceptance_m: spec.acceptance_l * lpp,
-                turn_radius_m: spec.turn_radius_l * lpp,
-                integral: spec.los_integral,
-            },
-            gains: Gains::fixed(spec.kp.unwrap_or(FIXED_KP), spec.kd_s.unwrap_or(FIXED_KD_S)),
-            speed_ti_s: spec.speed_ti_s,
-            slow_down_m: spec.slow_down_l * lpp,
-            follow_gap_m: spec.follow_gap_l * lpp,
-            follow_time_s: spec.follow_time_s,
-            avoidance: Avoidance::new(&spec.avoidance, lpp, beam, draught),
-            turn: None,
-            turn_lead_m: 0.0,
-            tight: None,
-        }
-    }
-
-    /// These settings with turns planned by `plan` for a ship sailing at `speed_m_s`: the
-    /// wheel-over of a bend the plan can sail is the helmsman's (`RouteFollower::orders`); the
-    /// guidance's own wheel-over stays for the others.
-    pub fn with_turn_plan(mut self, plan: TurnPlan, speed_m_s: f64) -> RouteParams {
-        self.turn_lead_m = speed_m_s * plan.lag_s;
-        self.turn = Some(plan);
-        self
-    }
-
-    /// These settings with a tight turn `plan` as well, for a ship sailing at `speed_m_s`.
-    pub fn with_tight_turn(mut self, plan: TurnPlan, speed_m_s: f64) -> RouteParams {
-        self.tight = Some((plan, speed_m_s * plan.lag_s));
-        self
-    }
-
-    /// The turns this helmsman plans with, in the order the passage plan tries them (a
-    /// bend's fit in the track is an index into them: [`Self::plan_for`]): the plan, then the
-    /// tight turn; each with its lag's distance, m.
-    pub fn plans(&self) -> Vec<(TurnPlan, f64)> {
-        self.turn
-            .map(|t| (t, self.turn_lead_m))
-            .into_iter()
-            .chain(self.tight.filter(|_| self.turn.is_some()))
-            .collect()
-    }
-
-    /// The turn a bend is sailed with: the one its fit names ([`Self::plans`]), or the plan
-    /// where none fits.
-    pub fn plan_for(&self, fit: Option<usize>) -> Option<(TurnPlan, f64)> {
-        let plan = self.turn.map(|t| (t, self.turn_lead_m));
-        match fit {
-            Some(1) => self.tight.or(plan),
-            _ => plan,
-        }
-    }
-}
+pub use super::route_settings::{FIXED_KD_S, FIXED_KP, RouteHelmSpec, RouteParams, UnfitBends};
 
 /// A route helmsman at work: the shared settings, and this vessel's own state.
 #[derive(Debug, Clone, PartialEq)]
@@ -293,6 +120,42 @@ impl RouteFollower {
         }
     }
 
+    /// The arc the helmsman turns the bend after segment `k` on, if that bend is a planned
+    /// turn (the passage plan's fit, or a wheel-over [`super::turn::planned_wheel_over`]
+    /// finds for a ship of `beam_m`).
+    pub fn planned_turning(&self, k: usize, beam_m: f64) -> Option<Turning> {
+        let (plan, _) = self.params.plan_for(self.track.fits(k))?;
+        super::turn::planned_wheel_over(&plan, &self.track, k, beam_m)?;
+        let bend = self.track.bend(k);
+        let (from, to) = (
+            self.track.direction_rad(k),
+            self.track.direction_rad(bend.onto),
+        );
+        Some(Turning::new(bend.corner, from, to, plan))
+    }
+
+    /// How far ahead of the ship its lane runs straight with no less room to port, m: to the
+    /// first bend of [`super::turn::MIN_TURN_DEG`] or more, or the first segment narrower to
+    /// port than the one it is on (the lane's short joins at a node are not bends).
+    pub fn straight_ahead_m(&self) -> f64 {
+        let t = &*self.track;
+        let k = self.segment;
+        let port = t.room_m(k)[0];
+        let mut end = t.length_m();
+        for j in k..t.segments() {
+            if j > k && t.room_m(j)[0] < port {
+                end = t.segment_start_m(j);
+                break;
+            }
+            let b = t.bend(j);
+            if b.onto > j && b.turn_rad.abs() >= super::turn::MIN_TURN_DEG.to_radians() {
+                end = t.segment_start_m(j) + t.segment_length_m(j);
+                break;
+            }
+        }
+        (end - self.along_m).max(0.0)
+    }
+
     /// The desired speed on `segment` with `to_go_m` left of it (see the module's choice).
     pub fn desired_speed(&self, segment: usize, to_go_m: f64) -> f64 {
         let t = &*self.track;
@@ -320,6 +183,7 @@ impl RouteFollower {
             speed_m_s,
             service_m_s: self.service_speed_m_s,
             alongside_m: felt.alongside_m,
+            straight_ahead_m: self.straight_ahead_m(),
         };
         let avoid = avoidance.map(|a| {
             self.avoider.orders(
@@ -444,6 +308,7 @@ impl RouteFollower {
                 gap_m: range - v.ship.lpp,
                 speed_m_s: (v.state[3] - closing).max(0.0),
                 id: 0,
+                oncoming: false,
             });
         // A broadcast obstacle in its lane ahead (traffic::broadcast).
         let lpp = v.ship.lpp;
@@ -457,13 +322,14 @@ impl RouteFollower {
                 gap_m,
                 speed_m_s: 0.0,
                 id: 0,
+                oncoming: false,
             });
         let nearest = [felt.ahead.or(held), blocked]
             .into_iter()
             .flatten()
             .min_by(|a, b| a.gap_m.total_cmp(&b.gap_m));
         if let Some(a) = nearest {
-            let follow = (a.speed_m_s + (a.gap_m - p.follow_gap_m) / p.follow_time_s).max(0.0);
+            let follow = follow_speed_m_s(&a, p.follow_gap_m, p.follow_time_s);
             if follow < u_d {
                 u_d = follow;
                 keeping = true;
@@ -532,12 +398,33 @@ impl RouteFollower {
         } else if self.avoider.role().is_none()
             && (v.rudder_order - self.neutral).abs() > speed::TURN_REVS_RUDDER_DEG.to_radians()
         {
-            self.speed
-                .order_turning(u_d, v.state[3], dt, v.ship.max_rps)
+            let (u, max_rps) = (v.state[3], v.ship.max_rps);
+            if v.rudder_order.abs() >= speed::KICK_RUDDER * v.ship.rudder.max {
+                self.speed
+                    .order_kick(u_d, u, dt, max_rps, self.service_speed_m_s)
+            } else {
+                self.speed.order_turning(u_d, u, dt, max_rps)
+            }
         } else {
             self.speed.order(u_d, v.state[3], dt, v.ship.max_rps)
         };
     }
+}
+
+/// The most speed that keeps distance to the vessel `a` ahead, m/s: its speed plus what
+/// closes the room left down to `follow_gap_m`, no faster than it can take that closing speed
+/// off in the room by the stop law ([`reach::stop_speed_m_s`]: the room over `follow_time_s`,
+/// and no more than sqrt(2 a d) at the planned deceleration); a gap under `follow_gap_m`
+/// opened over `follow_time_s`. An oncoming ship is closed on by the following time alone
+/// (stopping does not keep clear of it: collision avoidance does). Never below zero.
+pub fn follow_speed_m_s(a: &Ahead, follow_gap_m: f64, follow_time_s: f64) -> f64 {
+    let room_m = a.gap_m - follow_gap_m;
+    let closing = if room_m > 0.0 && !a.oncoming {
+        reach::stop_speed_m_s(room_m, follow_time_s)
+    } else {
+        room_m / follow_time_s
+    };
+    (a.speed_m_s + closing).max(0.0)
 }
 
 /// Fastest change of a lateral move's course feed-forward as it is given back, deg/s. The
@@ -561,4 +448,44 @@ pub const STEADY_LANE_ERROR: f64 = 0.1;
 
 fn steady(heading_error: f64, r: f64, lu_s: f64) -> bool {
     heading_error.abs() < STEADY_HEADING_DEG.to_radians() && r.abs() * lu_s < STEADY_RATE_L
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::helm::reach::STOP_DECELERATION_M_S2;
+
+    fn ahead(gap_m: f64, speed_m_s: f64, oncoming: bool) -> Ahead {
+        Ahead {
+            gap_m,
+            speed_m_s,
+            id: 0,
+            oncoming,
+        }
+    }
+
+    /// Behind a stopped ship, the speed it may keep at each gap is one it can take off, at
+    /// the planned deceleration, before the gap is down to the following gap: sqrt(2 a d)
+    /// far off (not d / T, which at 2 km would allow 15 m/s), d / T close in. Behind a moving
+    /// ship, its speed more; too close, less; oncoming, d / T alone.
+    #[test]
+    fn keeping_distance_closes_no_faster_than_the_ship_can_stop() {
+        let (g0, t) = (300.0, 120.0);
+        for d in [10.0, 100.0, 500.0, 2000.0, 5000.0] {
+            let u = follow_speed_m_s(&ahead(g0 + d, 0.0, false), g0, t);
+            assert!(
+                u <= (2.0 * STOP_DECELERATION_M_S2 * d).sqrt() + 1e-12,
+                "{d}: {u}"
+            );
+            assert!(u <= d / t + 1e-12, "{d}: {u}");
+            let moving = follow_speed_m_s(&ahead(g0 + d, 3.0, false), g0, t);
+            assert!((moving - 3.0 - u).abs() < 1e-12);
+        }
+        let far = follow_speed_m_s(&ahead(g0 + 2000.0, 0.0, false), g0, t);
+        assert!((far - (2.0 * STOP_DECELERATION_M_S2 * 2000.0).sqrt()).abs() < 1e-12);
+        assert!(follow_speed_m_s(&ahead(g0 - 60.0, 3.0, false), g0, t) < 3.0);
+        assert_eq!(follow_speed_m_s(&ahead(g0 - 600.0, 3.0, false), g0, t), 0.0);
+        let oncoming = follow_speed_m_s(&ahead(g0 + 2000.0, 0.0, true), g0, t);
+        assert!((oncoming - 2000.0 / t).abs() < 1e-12);
+    }
 }

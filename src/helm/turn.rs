@@ -100,25 +100,50 @@ impl Turning {
         ]
     }
 
+    /// How far `p` = [north, east] is off the arc, m: None where `p` is abeam a point before
+    /// the arc's start or after its end.
+    pub fn off_arc_m(&self, p: [f64; 2]) -> Option<f64> {
+        let a = self.abeam(p);
+        (0.0..=a.span).contains(&a.swept).then(|| a.outside_m.abs())
+    }
+
+    /// Where `p` is abeam on the arc's circle.
+    fn abeam(&self, p: [f64; 2]) -> Abeam {
+        let (dn, de) = (p[0] - self.centre[0], p[1] - self.centre[1]);
+        let tangent = de.atan2(dn) + self.side * std::f64::consts::FRAC_PI_2;
+        Abeam {
+            tangent,
+            swept: self.side * crate::units::wrap_pi(tangent - self.from),
+            span: self.side * crate::units::wrap_pi(self.heading - self.from),
+            outside_m: dn.hypot(de) - self.plan.radius_m,
+        }
+    }
+
     /// The course to steer at `p` = [north, east]: the arc's direction abeam the ship, turned
     /// in by atan(e / `lookahead_m`) where the ship is e outside the arc (out by e < 0 where it
     /// is inside), rad. Abeam a point before the arc's start (a ship wheels over its lag's
     /// distance early) or after its end, the direction is the line's there, and the arc does
     /// not pull.
     pub fn course(&self, p: [f64; 2], lookahead_m: f64) -> f64 {
-        let (dn, de) = (p[0] - self.centre[0], p[1] - self.centre[1]);
-        let tangent = de.atan2(dn) + self.side * std::f64::consts::FRAC_PI_2;
-        let span = self.side * crate::units::wrap_pi(self.heading - self.from);
-        let swept = self.side * crate::units::wrap_pi(tangent - self.from);
-        if swept <= 0.0 {
+        let a = self.abeam(p);
+        if a.swept <= 0.0 {
             return self.from;
         }
-        if swept >= span {
+        if a.swept >= a.span {
             return self.heading;
         }
-        let outside = dn.hypot(de) - self.plan.radius_m;
-        tangent + self.side * (outside / lookahead_m).atan()
+        a.tangent + self.side * (a.outside_m / lookahead_m).atan()
     }
+}
+
+/// A point abeam a turn's circle: the circle's direction there (rad), how far round from
+/// the turn's start that is and the turn's whole sweep (rad, in the turn's sense), and how
+/// far outside the circle the point is (m, negative inside).
+struct Abeam {
+    tangent: f64,
+    swept: f64,
+    span: f64,
+    outside_m: f64,
 }
 
 /// A ship's planned turn: radius, feed-forward rudder and wheel-over lag.
@@ -270,6 +295,28 @@ pub(super) fn planned_wheel_over(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// A 90 deg turn to starboard on 200 m about the corner 1 km north: the arc's points are
+    /// 0 off it, a point 10 m outside is 10 m off, and abeam the lines before and after it
+    /// the arc has no say.
+    #[test]
+    fn off_the_arc_is_measured_across_the_arc_only() {
+        let plan = TurnPlan {
+            radius_m: 200.0,
+            rudder: 0.4,
+            lag_s: 10.0,
+        };
+        let t = Turning::new([1000.0, 0.0], 0.0, std::f64::consts::FRAC_PI_2, plan);
+        assert!((t.centre[0] - 800.0).abs() < 1e-9 && (t.centre[1] - 200.0).abs() < 1e-9);
+        for h in [0.1, 0.5, 1.0, 1.5] {
+            let p = t.point_at(h);
+            assert!(t.off_arc_m(p).unwrap() < 1e-9, "{h}");
+            let out = [p[0] + 10.0 * h.sin(), p[1] - 10.0 * h.cos()];
+            assert!((t.off_arc_m(out).unwrap() - 10.0).abs() < 1e-9, "{h}");
+        }
+        assert_eq!(t.off_arc_m([500.0, 0.0]), None);
+        assert_eq!(t.off_arc_m([1000.0, 500.0]), None);
+    }
 
     /// The plan's radius is the ship's steady radius at the plan's rudder, only where that is
     /// wider than the helmsman's, and grows in shallow water; a ship turning at the planned rate

@@ -4,16 +4,18 @@
 //! ([`crate::helm::passage`]). Worked out once per run and shared by every vessel of the
 //! entry.
 
+use std::collections::BTreeMap;
 use std::sync::Arc;
 
 use super::Setup;
 use super::track::route_track_planned;
 use super::transit::LegPart;
-use crate::fairway::route::Route;
+use crate::error::InputError;
+use crate::fairway::route::{self, Route};
 use crate::helm::los::Track;
 use crate::helm::nomoto::{Gains, Nomoto};
 use crate::helm::passage::{self, Hull, Passage};
-use crate::helm::route::RouteParams;
+use crate::helm::route::{RouteParams, UnfitBends};
 use crate::helm::turn::{PLAN_RUDDER_DEG, TIGHT_RUDDER_DEG, TurnPlan};
 use crate::water::Waterway;
 
@@ -105,9 +107,86 @@ fn designed_gains(
         .map(|m| Gains::design(m, speed_m_s, lookahead_m))
 }
 
+/// A route by (from node, to node, fleet entry).
+pub type RouteKey = (usize, usize, usize);
+
+/// Every route a run's vessels may sail ([`plan_routes`]).
+pub struct Routes {
+    pub tracks: BTreeMap<RouteKey, Arc<Track>>,
+    pub parts: BTreeMap<RouteKey, Arc<[LegPart]>>,
+    /// The warnings of bends sailed by line of sight, each once.
+    pub notes: Vec<String>,
+}
+
+/// Each route's track and leg parts, by (from node, to node, fleet entry), for every stream's
+/// destinations: the lane laid for each fleet type's beam ([`Route::for_beam`]) and its
+/// passage plan ([`planned_track`]). A route that cannot be found is an error naming the
+/// stream; so is a bend that a member of the stream cannot turn through, unless
+/// `[traffic.helm] unfit_bends = "sail"` (then a warning, each once).
+pub fn plan_routes(setup: &Setup, params: &[Arc<RouteParams>]) -> Result<Routes, InputError> {
+    let f = &setup.fairway.fairway;
+    let mut tracks = BTreeMap::new();
+    let mut parts = BTreeMap::new();
+    let mut passage_notes = Vec::new();
+    for ((at, s), field) in setup.streams.iter().zip(&setup.stream_fields) {
+        for &(to, _) in &s.destinations {
+            let r = route::shortest(f, &f.nodes[*at].id, &f.nodes[to].id, setup.route_cost)
+                .map_err(|e| {
+                    InputError::new(
+                        &setup.source,
+                        format!("{field}.to"),
+                        e.problem,
+                        "give destinations that the fairway joins to the stream's node",
+                    )
+                })?;
+            // Each fleet type's lane by its beam (route::Route::for_beam), and its
+            // passage plan (helm::passage).
+            // A member of the stream whose turn does not fit a bend is refused, or warned
+            // of (helm::route::UnfitBends).
+            for (k, e) in setup.fleet.iter().enumerate() {
+                let laid = r.clone().for_beam(f, e.ship.beam);
+                let ((track, legs), notes) = planned_track(setup, &laid, k, &params[k]);
+                let sails = s.fleet.iter().any(|&(m, _)| m == k);
+                if let Some(n) = notes.first().filter(|_| sails)
+                    && setup.helm.unfit_bends == UnfitBends::Refuse
+                {
+                    return Err(InputError::new(
+                        &setup.source,
+                        format!("{field}.to"),
+                        format!(
+                            "{n}, on the route from '{}' to '{}'",
+                            f.nodes[*at].id, f.nodes[to].id
+                        ),
+                        "send that ship type to other destinations (the stream's \
+                         `fleet`), widen the bend or give it a turning area in the \
+                         fairway, or set [traffic.helm] unfit_bends = \"sail\" to sail \
+                         it by line of sight anyway (tugs are not modelled; it will \
+                         likely touch a bank there)",
+                    ));
+                }
+                for n in notes.into_iter().filter(|_| sails) {
+                    let n = format!(
+                        "{n}; it sails that bend by line of sight, and may touch a bank there"
+                    );
+                    if !passage_notes.contains(&n) {
+                        passage_notes.push(n);
+                    }
+                }
+                tracks.insert((*at, to, k), Arc::new(track));
+                parts.insert((*at, to, k), Arc::from(legs));
+            }
+        }
+    }
+    Ok(Routes {
+        tracks,
+        parts,
+        notes: passage_notes,
+    })
+}
+
 /// The track of `route` (already laid for the ship's beam) for fleet entry `k` with settings
 /// `params`: its passage plan where the entry's turns are planned, and a note for each bend
-/// that does not fit its turn.
+/// that does not fit its turn (what it is, for a warning or an error).
 pub fn planned_track(
     setup: &Setup,
     route: &Route,
@@ -142,8 +221,7 @@ pub fn planned_track(
             );
             format!(
                 "{}: the {:.0} deg bend from leg '{a}' onto '{b}' does not fit its turning \
-                 circle ({:.0} m radius at {:.0} deg of rudder) even with the lane swung wide; \
-                 it sails that bend by line of sight, and may touch a bank there",
+                 circle ({:.0} m radius at {:.0} deg of rudder) even with the lane swung wide",
                 setup.fleet[k].name,
                 u.turn_deg.abs(),
                 tightest.radius_m,

@@ -38,7 +38,7 @@ use std::collections::{BTreeMap, VecDeque};
 use std::sync::Arc;
 
 use crate::error::{Error, InputError};
-use crate::fairway::route::{self, Cost};
+use crate::fairway::route::Cost;
 use crate::helm::los::Track;
 use crate::helm::route::{RouteFollower, RouteHelmSpec, RouteParams};
 use crate::helm::script::Scripted;
@@ -111,9 +111,9 @@ pub struct Traffic {
     /// Arrivals (indices) waiting to enter, per stream.
     waiting: Vec<VecDeque<usize>>,
     /// Each route's track, by (from node, to node, fleet entry: its lane by its beam).
-    tracks: BTreeMap<(usize, usize, usize), Arc<Track>>,
+    tracks: BTreeMap<helmsmen::RouteKey, Arc<Track>>,
     /// Each route's legs along its track, by (from node, to node, fleet entry).
-    parts: BTreeMap<(usize, usize, usize), Arc<[LegPart]>>,
+    parts: BTreeMap<helmsmen::RouteKey, Arc<[LegPart]>>,
     /// Each vessel's route legs, and how far along its route's whole track it entered, m, by
     /// world id.
     route_of: Vec<(Arc<[LegPart]>, f64)>,
@@ -194,36 +194,11 @@ impl Traffic {
         }
         let f = &setup.fairway.fairway;
         let params = helmsmen::route_params(&setup);
-        let mut tracks = BTreeMap::new();
-        let mut parts = BTreeMap::new();
-        let mut passage_notes = Vec::new();
-        for ((at, s), field) in setup.streams.iter().zip(&setup.stream_fields) {
-            for &(to, _) in &s.destinations {
-                let r = route::shortest(f, &f.nodes[*at].id, &f.nodes[to].id, setup.route_cost)
-                    .map_err(|e| {
-                        InputError::new(
-                            &setup.source,
-                            format!("{field}.to"),
-                            e.problem,
-                            "give destinations that the fairway joins to the stream's node",
-                        )
-                    })?;
-                // Each fleet type's lane by its beam (route::Route::for_beam), and its
-                // passage plan (helm::passage).
-                for (k, e) in setup.fleet.iter().enumerate() {
-                    let laid = r.clone().for_beam(f, e.ship.beam);
-                    let ((track, legs), notes) =
-                        helmsmen::planned_track(&setup, &laid, k, &params[k]);
-                    for n in notes {
-                        if !passage_notes.contains(&n) {
-                            passage_notes.push(n);
-                        }
-                    }
-                    tracks.insert((*at, to, k), Arc::new(track));
-                    parts.insert((*at, to, k), Arc::from(legs));
-                }
-            }
-        }
+        let helmsmen::Routes {
+            tracks,
+            parts,
+            notes: passage_notes,
+        } = helmsmen::plan_routes(&setup, &params)?;
         let streams: Vec<Stream> = setup.streams.iter().map(|(_, s)| s.clone()).collect();
         let arrivals = arrivals::generate(&streams, setup.seed, setup.duration_s);
         let transits = arrivals
@@ -516,7 +491,7 @@ impl Traffic {
                 t.min_bank_m = t.min_bank_m.min(b.distance_to_toe_m - 0.5 * v.ship.beam);
             }
             if let Some(r) = h.route() {
-                let off = track::off_lane_m(&r.track, r.segment, [v.state[0], v.state[1]]);
+                let off = track::off_path_m(r, r.segment, [v.state[0], v.state[1]], v.ship.beam);
                 t.max_cross_track_m = t.max_cross_track_m.max(off);
                 if let Some(p) = &part {
                     let share = off / fw.legs[p.leg].bottom_width_m;

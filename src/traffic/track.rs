@@ -6,6 +6,7 @@ use crate::fairway::route;
 use crate::helm::los::Track;
 use crate::helm::passage::Passage;
 use crate::helm::reach::Span;
+use crate::helm::route::RouteFollower;
 use crate::units::kn_to_ms;
 
 use super::transit::LegPart;
@@ -104,15 +105,35 @@ pub fn route_track_planned(
 }
 
 /// How far `p` = [north, east] is off the lane of track `t`, m: the distance to its nearest
-/// point on segment `k`, the next one, or the two before it (a ship in a bend is measured to
-/// the lines it turns between, not only to the segment its helmsman has switched to; a
-/// planned turn switches past the short join at a node, so the line it turns from is two
-/// back).
+/// point on the segments about segment `k` ([`near_segments`]).
 pub fn off_lane_m(t: &Track, k: usize, p: [f64; 2]) -> f64 {
-    let last = t.segments().saturating_sub(1);
-    (k.saturating_sub(2)..=(k + 1).min(last))
+    near_segments(t, k)
         .map(|j| crate::fairway::point_segment(p, t.points[j], t.points[j + 1]))
         .fold(f64::INFINITY, f64::min)
+}
+
+/// The segments a ship steering along segment `k` of `t` may be nearest: `k`, the next one,
+/// and back to the one before the line it turned from (a ship in a bend is measured to the
+/// lines it turns between, not only to the segment its helmsman has switched to; a planned
+/// turn switches past the short joins at a node, [`Track::bend`]).
+pub fn near_segments(t: &Track, k: usize) -> std::ops::RangeInclusive<usize> {
+    let last = t.segments().saturating_sub(1);
+    let mut first = k.saturating_sub(1);
+    while first > 0 && t.bend(first - 1).onto >= k {
+        first -= 1;
+    }
+    first.saturating_sub(1)..=(k + 1).min(last)
+}
+
+/// How far `p` is off the path the route helmsman `r` of a ship of `beam_m` sails about
+/// segment k, m: the nearer of its lane ([`off_lane_m`]) and the arc of each planned turn at
+/// the bends there (a ship cannot sail a lane's corner: the path it is steered along turns on
+/// its planned radius, [`crate::helm::turn`]). A bend sailed by line of sight has no arc.
+pub fn off_path_m(r: &RouteFollower, k: usize, p: [f64; 2], beam_m: f64) -> f64 {
+    let t = &*r.track;
+    near_segments(t, k)
+        .filter_map(|j| r.planned_turning(j, beam_m)?.off_arc_m(p))
+        .fold(off_lane_m(t, k, p), f64::min)
 }
 
 /// The time to sail a track at `speed` held to each segment's limit, s.
@@ -191,5 +212,27 @@ mod tests {
             let d = off_lane_m(&t, 2, [1000.0 + side * 30.0, 500.0]);
             assert!((d - 30.0).abs() < 1e-9, "{d}");
         }
+    }
+
+    /// Two short joins at a node (3 m and 9 m, as where two lanes offset to starboard meet):
+    /// a planned turn switches from the first line straight to the last, and a ship still on
+    /// the first line is measured to it, not to the joins.
+    #[test]
+    fn off_the_lane_looks_back_past_every_join_a_turn_switched_over() {
+        let t = Track::new(
+            vec![
+                [0.0, 0.0],
+                [1000.0, 0.0],
+                [1003.0, 0.0],
+                [1003.0, 9.0],
+                [1003.0, 1000.0],
+            ],
+            vec![f64::INFINITY; 4],
+            50.0,
+        );
+        assert_eq!(t.bend(0).onto, 3);
+        assert_eq!(near_segments(&t, 3), 0..=3);
+        assert!((off_lane_m(&t, 3, [700.0, 12.0]) - 12.0).abs() < 1e-9);
+        assert_eq!(near_segments(&t, 1), 0..=2);
     }
 }

@@ -27,7 +27,14 @@ pub struct Ahead {
     pub speed_m_s: f64,
     /// Its world id (set by the pairs stage; 0 from [`ahead_of`]).
     pub id: usize,
+    /// It is coming the other way (its speed along this vessel's heading is below
+    /// [`ONCOMING_M_S`] astern): an obstacle that stopping does not keep clear of.
+    pub oncoming: bool,
 }
+
+/// Speed toward a vessel, along its heading, past which a vessel ahead in its lane is
+/// coming the other way, m/s.
+pub const ONCOMING_M_S: f64 = 0.1;
 
 /// The vessel `other` as ahead of `own`: in front of its midship and in its lane (its
 /// midship within half the two beams plus a quarter of `own`'s beam of `own`'s centreline, so
@@ -44,6 +51,7 @@ pub fn ahead_of(own: &ship_ship::Hull, other: &ship_ship::Hull) -> Option<Ahead>
         gap_m: along - 0.5 * (own.lpp + other.lpp),
         speed_m_s: (other.speed * own.cos_between(other)).max(0.0),
         id: 0,
+        oncoming: other.speed * own.cos_between(other) < -ONCOMING_M_S,
     })
 }
 
@@ -273,5 +281,40 @@ fn pair_effect(
             ShipShipModel::None => None,
             ShipShipModel::Varyani => ship_ship::varyani(a, b, &models.varyani, policy),
         },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A ship 1 km ahead in the lane: going the same way at 3 m/s it is followed at that
+    /// speed; stopped, it is stopped; coming the other way it is an oncoming obstacle (speed
+    /// 0 for keeping distance); mirrored about the lane, the same.
+    #[test]
+    fn a_ship_ahead_is_oncoming_only_when_it_comes_the_other_way() {
+        let own = ship_ship::Hull::new(0.0, 0.0, 0.0, 5.0, 120.0, 20.0, 8.0, 15.0);
+        let at = |y: f64, psi: f64, u: f64| {
+            ahead_of(
+                &own,
+                &ship_ship::Hull::new(1000.0, y, psi, u, 120.0, 20.0, 8.0, 15.0),
+            )
+            .unwrap()
+        };
+        for y in [-5.0, 5.0] {
+            let same = at(y, 0.0, 3.0);
+            assert!((same.speed_m_s - 3.0).abs() < 1e-12 && !same.oncoming);
+            assert!((same.gap_m - 880.0).abs() < 1e-9);
+            assert!(!at(y, 0.0, 0.0).oncoming);
+            let other = at(y, std::f64::consts::PI, 3.0);
+            assert!(other.oncoming && other.speed_m_s == 0.0);
+        }
+        assert!(
+            ahead_of(
+                &own,
+                &ship_ship::Hull::new(1000.0, 60.0, 0.0, 3.0, 120.0, 20.0, 8.0, 15.0)
+            )
+            .is_none()
+        );
     }
 }
