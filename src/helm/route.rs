@@ -134,10 +134,12 @@ impl RouteFollower {
         Some(Turning::new(bend.corner, from, to, plan))
     }
 
-    /// How far ahead of the ship its lane runs straight with no less room to port, m: to the
-    /// first bend of [`super::turn::MIN_TURN_DEG`] or more, or the first segment narrower to
-    /// port than the one it is on (the lane's short joins at a node are not bends).
-    pub fn straight_ahead_m(&self) -> f64 {
+    /// How far ahead of the ship (length `lpp_m`) its lane runs straight with no less room
+    /// to port and nothing to stop for, m: to the first bend of [`super::turn::MIN_TURN_DEG`]
+    /// or more, the first segment narrower to port than the one it is on (the lane's short
+    /// joins at a node are not bends), or where it must stop short of a broadcast obstacle (a
+    /// ship waiting behind the same obstacle is not worth passing).
+    pub fn straight_ahead_m(&self, lpp_m: f64) -> f64 {
         let t = &*self.track;
         let k = self.segment;
         let port = t.room_m(k)[0];
@@ -153,7 +155,13 @@ impl RouteFollower {
                 break;
             }
         }
-        (end - self.along_m).max(0.0)
+        let stop = self
+            .obstacles
+            .iter()
+            .filter(|o| o.along_m > self.along_m)
+            .map(|o| o.stop_at_m(self.along_m, lpp_m))
+            .fold(end, f64::min);
+        (stop - self.along_m).max(0.0)
     }
 
     /// The desired speed on `segment` with `to_go_m` left of it (see the module's choice).
@@ -183,7 +191,7 @@ impl RouteFollower {
             speed_m_s,
             service_m_s: self.service_speed_m_s,
             alongside_m: felt.alongside_m,
-            straight_ahead_m: self.straight_ahead_m(),
+            straight_ahead_m: self.straight_ahead_m(v.ship.lpp),
         };
         let avoid = avoidance.map(|a| {
             self.avoider.orders(

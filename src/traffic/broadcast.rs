@@ -18,6 +18,14 @@
 //! harbour, ships told of a ship stranded in the berth-3 approach while committed to the turn
 //! into it braked with the screw astern, lost their steering and ran into it).
 //!
+//! A vessel stopped in the water (under [`STOPPED_M_S`] over ground: waiting for a reach, a
+//! gap or a blocked berth, or stopped behind another) is broadcast the same way, as a VTS
+//! keeps a queue: the ships behind keep their distance to its stern from any range, however
+//! they are turning (their own perception takes a ship ahead only along their heading, and
+//! loses it in a turn or a swing of the lane). Its segment's start does not hold them: it may
+//! go on at any time. The broadcast is renewed every [`RENEW_S`] as well as when a vessel
+//! strands, enters or leaves.
+//!
 //! Measured (the bundled harbour, 8 replications of 6 h at 8 arrivals an hour): 31 of the 38
 //! hull contacts of one replication were ships running into a vessel already stranded.
 
@@ -26,22 +34,32 @@ use crate::fairway::dist;
 use crate::helm::los::Track;
 use crate::world::World;
 
-/// A stranded vessel as broadcast: midship [north, east], heading, length and beam.
+/// Speed through the water under which a vessel is stopped, m/s (the departure gap's
+/// "under way" threshold, [`super::departure`]).
+pub const STOPPED_M_S: f64 = 0.3;
+
+/// How often the broadcast is renewed for the stopped vessels, s (a choice: a ship comes to a
+/// stop, or gets under way, over minutes).
+pub const RENEW_S: f64 = 10.0;
+
+/// A stranded or stopped vessel as broadcast: midship [north, east], heading, length and
+/// beam, and whether it is stranded.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Stranded {
     pub at: [f64; 2],
     pub heading: f64,
     pub lpp_m: f64,
     pub beam_m: f64,
+    pub stranded: bool,
 }
 
-/// The stranded vessels of `world`, with their indices.
+/// The stranded and the stopped vessels of `world`, with their indices.
 pub fn stranded(world: &World) -> Vec<(usize, Stranded)> {
     world
         .vessels
         .iter()
         .enumerate()
-        .filter(|&(i, _)| world.stranded[i])
+        .filter(|&(i, v)| world.stranded[i] || v.state[3].hypot(v.state[4]) < STOPPED_M_S)
         .map(|(i, v)| {
             (
                 i,
@@ -50,6 +68,7 @@ pub fn stranded(world: &World) -> Vec<(usize, Stranded)> {
                     heading: v.state[2],
                     lpp_m: v.ship.lpp,
                     beam_m: v.ship.beam,
+                    stranded: world.stranded[i],
                 },
             )
         })
@@ -64,7 +83,8 @@ pub struct Obstacle {
     /// Its half extent along the track.
     pub half_length_m: f64,
     /// The start of the segment it lies in: a vessel on an earlier segment stops short of
-    /// it, not short of the obstacle (module header).
+    /// it, not short of the obstacle (module header); minus infinity for a vessel stopped,
+    /// not stranded.
     pub segment_start_m: f64,
 }
 
@@ -97,14 +117,19 @@ pub fn on_track(track: &Track, from: usize, beam_m: f64, obstacles: &[Stranded])
                 (dist(o.at, q) < 0.75 * beam_m + across).then(|| Obstacle {
                     along_m: track.segment_start_m(k) + dist(a, q),
                     half_length_m: 0.5 * (o.lpp_m * c + o.beam_m * s),
-                    segment_start_m: track.segment_start_m(k),
+                    segment_start_m: if o.stranded {
+                        track.segment_start_m(k)
+                    } else {
+                        f64::NEG_INFINITY
+                    },
                 })
             })
         })
         .collect()
 }
 
-/// Tell every route helmsman of `world` where the stranded vessels lie on its track.
+/// Tell every route helmsman of `world` where the stranded and the stopped vessels lie on its
+/// track.
 pub fn broadcast(world: &mut World) {
     let all = stranded(world);
     for i in 0..world.vessels.len() {
@@ -142,6 +167,7 @@ mod tests {
             heading,
             lpp_m: 120.0,
             beam_m: 20.0,
+            stranded: true,
         }
     }
 
@@ -175,5 +201,12 @@ mod tests {
         let s = second[0];
         assert!((s.stop_at_m(1500.0, 100.0) - 1950.0).abs() < 1e-9);
         assert!((s.stop_at_m(2100.0, 100.0) - (2700.0 - 60.0 - 50.0)).abs() < 1e-9);
+        // A vessel stopped there, not stranded, is kept clear of at its stern from either.
+        let stopped = Stranded {
+            stranded: false,
+            ..hull([2010.0, 700.0], across)
+        };
+        let s = on_track(&t, 0, beam, &[stopped])[0];
+        assert!((s.stop_at_m(1500.0, 100.0) - (2700.0 - 60.0 - 50.0)).abs() < 1e-9);
     }
 }

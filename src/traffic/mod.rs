@@ -131,8 +131,8 @@ pub struct Traffic {
     /// each once: warnings for the run's user.
     pub passage_notes: Vec<String>,
     /// The (entries so far, vessels, stranded vessels) when the incidents were last
-    /// broadcast ([`broadcast`]).
-    broadcast_for: (usize, usize, usize),
+    /// broadcast ([`broadcast`]), and the renewal period (of [`broadcast::RENEW_S`]) it was in.
+    broadcast_for: ((usize, usize, usize), f64),
 }
 
 /// An arrival at the front of its queue: its vessel and helmsman, ready to enter, or why it
@@ -236,7 +236,7 @@ impl Traffic {
             left_validity: ValidityTally::default(),
             vessel_steps: 0,
             params,
-            broadcast_for: (0, 0, 0),
+            broadcast_for: ((0, 0, 0), 0.0),
         })
     }
 
@@ -268,14 +268,16 @@ impl Traffic {
         self.leave();
         self.clear_incidents();
         // The incidents broadcast anew when a vessel strands, enters or leaves (the count of
-        // entries tells an entry from a leaving in the same step).
+        // entries tells an entry from a leaving in the same step), and every RENEW_S for the
+        // stopped vessels.
         let now = (
             self.arrival_of.len(),
             self.world.vessels.len(),
             self.world.stranded.iter().filter(|&&s| s).count(),
         );
-        if now != self.broadcast_for {
-            self.broadcast_for = now;
+        let renew = (self.world.time / broadcast::RENEW_S).floor();
+        if now != self.broadcast_for.0 || renew != self.broadcast_for.1 {
+            self.broadcast_for = (now, renew);
             broadcast::broadcast(&mut self.world);
         }
         Ok(())
