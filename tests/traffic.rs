@@ -596,3 +596,39 @@ to = [{{ node = "berth-1" }}]
             .contains("unfit_bends")
     );
 }
+
+/// The general cargo ship alone, from the sea into the anchorage approach: its passage plan
+/// checks the 80 deg turn at the fork every 5 m along the arc, finds the sliver where the
+/// outer channel's sloped bank meets the approach's open side, and swings the turn clear of
+/// it (checked every 2 deg, 23 m on its radius, the arc crossed the sliver and the ship
+/// ended on the bank there). It arrives with no bank contact.
+#[test]
+fn a_lone_ship_turns_into_the_anchorage_clear_of_the_fork() {
+    let text = r#"
+[scenario]
+name = "to-anchorage"
+dt_s = 0.2
+duration_s = 3000.0
+[water]
+fairway = "fairway.geojson"
+[traffic]
+route_by = "time"
+[[traffic.fleet]]
+ship = "general-cargo"
+speed_kn = 10.0
+[[traffic.arrivals]]
+at = "sea"
+times_s = [0.0]
+to = [{ node = "anchorage" }]
+"#;
+    let run = harbour(text).unwrap().run_traffic().unwrap();
+    let t = &run.traffic;
+    let events = &t.world.events.events;
+    assert!(
+        events
+            .iter()
+            .all(|e| e.kind != narrows::world::EventKind::BankContact),
+        "{events:?}"
+    );
+    assert!(t.transits[0].arrived_s.is_some(), "{:?}", t.transits[0]);
+}

@@ -5,7 +5,7 @@
 //!
 //! A bend fits when the arc of the plan's radius R, tangent to the lane before and after the
 //! bend, keeps the hull [`BEND_CLEARANCE_B`] beams off every bank at each point (sampled every
-//! [`ARC_STEP_DEG`] of the turn, the banks as the world senses them, sloped banks at the keel's
+//! [`ARC_STEP_M`] along the arc, the banks as the world senses them, sloped banks at the keel's
 //! depth). The tangent points are R tan(turn / 2) before and after the corner where the lanes'
 //! lines cross.
 //!
@@ -41,8 +41,12 @@ pub const BEND_CLEARANCE_B: f64 = 0.5;
 pub const SWING_ANGLE_DEG: f64 = 10.0;
 /// Steps of the lane's shift, m.
 pub const SHIFT_STEP_M: f64 = 5.0;
-/// Spacing of the arc's checked points, deg of heading.
-pub const ARC_STEP_DEG: f64 = 2.0;
+/// Spacing of the arc's checked points along it, m. A choice, measured: at every 2 deg of
+/// heading (23 m on the general cargo ship's 650 m radius) the check stepped over the sliver
+/// of the harbour's fork where the outer channel's sloped bank meets the anchorage approach's
+/// open side, and the ship's turn into the anchorage ended on it; at 5 m the bend is found
+/// not to fit as it is, and is swung wide.
+pub const ARC_STEP_M: f64 = 5.0;
 
 /// The ship a passage is planned for.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -107,7 +111,7 @@ fn fillet(a: &LaneSegment, b: &LaneSegment, oa: f64, ob: f64, plan: TurnPlan) ->
 /// Whether the arc keeps the hull off the banks (module header).
 fn arc_clear(water: &Waterway, t: &Turning, hull: Hull) -> bool {
     let turn = wrap_pi(t.heading - t.from);
-    let n = (turn.abs().to_degrees() / ARC_STEP_DEG).ceil().max(1.0) as usize;
+    let n = (turn.abs() * t.plan.radius_m / ARC_STEP_M).ceil().max(1.0) as usize;
     let width = hull.beam_m * (1.0 + 2.0 * BEND_CLEARANCE_B);
     (0..=n).all(|i| {
         let h = t.from + turn * i as f64 / n as f64;
