@@ -25,6 +25,23 @@ fn hour_text() -> String {
     std::fs::read_to_string(root().join("harbour/hour.toml")).unwrap()
 }
 
+/// A scenario's head on the bundled harbour for `duration_s`, routed by time, with `helm`
+/// (a `[traffic.helm]` table, or nothing) after it: the fleet and the arrivals follow.
+fn harbour_header(duration_s: f64, helm: &str) -> String {
+    format!(
+        r#"
+[scenario]
+name = "test"
+dt_s = 0.2
+duration_s = {duration_s:.1}
+[water]
+fairway = "fairway.geojson"
+[traffic]
+route_by = "time"
+{helm}"#
+    )
+}
+
 /// The first `seconds` of the harbour hour.
 fn shortened(seconds: f64) -> String {
     hour_text().replace("duration_s = 3600.0", &format!("duration_s = {seconds:.1}"))
@@ -486,15 +503,7 @@ fn a_departure_from_the_anchorage_waits_for_a_gap_in_the_channel() {
     let (mut waited, mut went) = (0, 0);
     for due in [0.0, 300.0, 600.0, 900.0, 1200.0, 1500.0, 1800.0] {
         let text = format!(
-            r#"
-[scenario]
-name = "gap"
-dt_s = 0.2
-duration_s = 3000.0
-[water]
-fairway = "fairway.geojson"
-[traffic]
-route_by = "time"
+            r#"{}
 [[traffic.fleet]]
 ship = "general-cargo"
 speed_kn = 10.0
@@ -506,7 +515,8 @@ to = [{{ node = "berth-1" }}]
 at = "anchorage"
 times_s = [{due:.1}]
 to = [{{ node = "sea" }}]
-"#
+"#,
+            harbour_header(3000.0, "")
         );
         let run = harbour(&text).unwrap().run_traffic().unwrap();
         let t = &run.traffic;
@@ -542,16 +552,7 @@ to = [{{ node = "sea" }}]
 fn a_route_through_a_bend_the_ship_cannot_turn_is_refused_unless_asked_to_sail_it() {
     let text = |helm: &str, fleet: &str| {
         format!(
-            r#"
-[scenario]
-name = "shift"
-dt_s = 0.2
-duration_s = 10.0
-[water]
-fairway = "fairway.geojson"
-[traffic]
-route_by = "time"
-{helm}
+            r#"{}
 [[traffic.fleet]]
 ship = "feeder"
 speed_kn = 11.0
@@ -563,7 +564,8 @@ at = "berth-2"
 times_s = [0.0]
 to = [{{ node = "berth-1" }}]
 {fleet}
-"#
+"#,
+            harbour_header(10.0, helm)
         )
     };
     let e = input_error(&text("", ""));
@@ -604,15 +606,8 @@ to = [{{ node = "berth-1" }}]
 /// ended on the bank there). It arrives with no bank contact.
 #[test]
 fn a_lone_ship_turns_into_the_anchorage_clear_of_the_fork() {
-    let text = r#"
-[scenario]
-name = "to-anchorage"
-dt_s = 0.2
-duration_s = 3000.0
-[water]
-fairway = "fairway.geojson"
-[traffic]
-route_by = "time"
+    let text = harbour_header(3000.0, "")
+        + r#"
 [[traffic.fleet]]
 ship = "general-cargo"
 speed_kn = 10.0
@@ -621,7 +616,7 @@ at = "sea"
 times_s = [0.0]
 to = [{ node = "anchorage" }]
 "#;
-    let run = harbour(text).unwrap().run_traffic().unwrap();
+    let run = harbour(&text).unwrap().run_traffic().unwrap();
     let t = &run.traffic;
     let events = &t.world.events.events;
     assert!(
