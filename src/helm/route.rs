@@ -121,7 +121,7 @@ impl RouteFollower {
     }
 
     /// The arc the helmsman turns the bend after segment `k` on, if that bend is a planned
-    /// turn (the passage plan's fit, or a wheel-over [`super::turn::planned_wheel_over`]
+    /// turn (the passage plan's fit, or a wheel-over `turn::planned_wheel_over`
     /// finds for a ship of `beam_m`).
     pub fn planned_turning(&self, k: usize, beam_m: f64) -> Option<Turning> {
         let (plan, _) = self.params.plan_for(self.track.fits(k))?;

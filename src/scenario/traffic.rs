@@ -23,7 +23,8 @@
 //! speed_ti_s = 60.0                # PI speed integral time
 //! slow_down_l = 8.0                # a lower limit ahead is taken up this far before it
 //! follow_gap_l = 2.5               # smallest gap to a vessel ahead in the lane, ship lengths
-//! follow_time_s = 120.0            # time to close or open a gap
+//! follow_time_s = 120.0            # time to close or open a gap (closing: no faster than it can stop)
+//! unfit_bends = "refuse"           # a bend a ship's turn does not fit: refuse | sail (helm::route_settings)
 //! [traffic.incident]               # what happens to a stranded vessel (traffic::incident)
 //! after = "stays"                  # stays | cleared | ends_run
 //! clear_after_s = 7200.0           # with cleared: taken out of the world this long after
