@@ -9,6 +9,7 @@
 //! orders ([`script`]). Every decision is kept with its rule, reason and counterpart
 //! ([`decision`]).
 
+pub mod avoidance_settings;
 pub mod colreg;
 pub mod decision;
 pub mod los;

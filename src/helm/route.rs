@@ -74,9 +74,9 @@ pub struct RouteFollower {
     pub avoiding: bool,
     /// In a planned turn: its side, the heading it turns to and its arc.
     pub turning: Option<Turning>,
-    /// The planned wheel-over distance of a segment's bend (None: not planned), for the
-    /// segment it was worked out for.
-    pub wheel_over: Option<(usize, Option<f64>)>,
+    /// The planned turn of each segment's bend, for this vessel's beam (None: sailed by
+    /// line of sight, or too gentle), worked out when it enters.
+    pub turns: Arc<[Option<PlannedTurn>]>,
     /// Stranded vessels in its lane ahead, as broadcast to it
     /// ([`crate::traffic::broadcast`]). It keeps its distance to the nearest as to a ship
     /// stopped ahead.
@@ -97,6 +97,9 @@ impl RouteFollower {
     ) -> RouteFollower {
         let mut speed = SpeedPi::new(vessel.state[3], vessel.rps);
         speed.ti_s = params.speed_ti_s;
+        let turns = (0..track.segments())
+            .map(|k| PlannedTurn::of(&track, &params, k, vessel.ship.beam))
+            .collect();
         RouteFollower {
             track,
             params,
@@ -114,24 +117,10 @@ impl RouteFollower {
             along_m: 0.0,
             avoiding: true,
             turning: None,
-            wheel_over: None,
+            turns,
             obstacles: Vec::new(),
             move_course: 0.0,
         }
-    }
-
-    /// The arc the helmsman turns the bend after segment `k` on, if that bend is a planned
-    /// turn (the passage plan's fit, or a wheel-over `turn::planned_wheel_over`
-    /// finds for a ship of `beam_m`).
-    pub fn planned_turning(&self, k: usize, beam_m: f64) -> Option<Turning> {
-        let (plan, _) = self.params.plan_for(self.track.fits(k))?;
-        super::turn::planned_wheel_over(&plan, &self.track, k, beam_m)?;
-        let bend = self.track.bend(k);
-        let (from, to) = (
-            self.track.direction_rad(k),
-            self.track.direction_rad(bend.onto),
-        );
-        Some(Turning::new(bend.corner, from, to, plan))
     }
 
     /// How far ahead of the ship (length `lpp_m`) its lane runs straight with no less room
@@ -191,7 +180,11 @@ impl RouteFollower {
             speed_m_s,
             service_m_s: self.service_speed_m_s,
             alongside_m: felt.alongside_m,
-            straight_ahead_m: self.straight_ahead_m(v.ship.lpp),
+            // Only an overtaking ship asks how far its lane runs straight.
+            straight_ahead_m: match felt.threat {
+                Some(s) if s.threat.role == Role::Overtaking => self.straight_ahead_m(v.ship.lpp),
+                _ => f64::INFINITY,
+            },
         };
         let avoid = avoidance.map(|a| {
             self.avoider.orders(
@@ -207,41 +200,18 @@ impl RouteFollower {
         let offset_m = avoid.map_or(0.0, |o| o.offset_m);
         let pos = [v.state[0], v.state[1]];
         let mut los = p.los;
-        let plan = match self.turning {
-            None => p.plan_for(self.track.fits(self.segment)),
-            Some(_) => None,
-        };
-        if let Some((plan, lead_m)) = plan {
+        let planned = self.turns[self.segment].filter(|_| self.turning.is_none());
+        if let Some(t) = planned {
+            // A bend the plan sails: its wheel-over, not the guidance's (turn.rs); nor does
+            // the guidance move on to a short join the bend turns past.
             let bend = self.track.bend(self.segment);
-            // The wheel-over of this segment's bend, worked out once per segment.
-            let wheel_over = match self.wheel_over {
-                Some((k, w)) if k == self.segment => w,
-                _ => {
-                    let w = super::turn::planned_wheel_over(
-                        &plan,
-                        &self.track,
-                        self.segment,
-                        v.ship.beam,
-                    );
-                    self.wheel_over = Some((self.segment, w));
-                    w
-                }
-            };
-            if let Some(wheel_over) = wheel_over {
-                // A bend the plan sails: its wheel-over, not the guidance's (turn.rs); nor
-                // does the guidance move on to a short join the bend turns past.
-                los.turn_radius_m = 0.0;
-                if bend.onto > self.segment + 1 {
-                    los.acceptance_m = 0.0;
-                }
-                if crate::fairway::dist(pos, bend.corner) <= wheel_over + lead_m {
-                    let (from, to) = (
-                        self.track.direction_rad(self.segment),
-                        self.track.direction_rad(bend.onto),
-                    );
-                    self.turning = Some(Turning::new(bend.corner, from, to, plan));
-                    self.segment = bend.onto;
-                }
+            los.turn_radius_m = 0.0;
+            if bend.onto > self.segment + 1 {
+                los.acceptance_m = 0.0;
+            }
+            if crate::fairway::dist(pos, bend.corner) <= t.wheel_over_m + t.lead_m {
+                self.turning = Some(t.arc);
+                self.segment = bend.onto;
             }
         }
         let g = los.guide(&self.track, self.segment, pos, offset_m, self.integral_m);
@@ -416,6 +386,33 @@ impl RouteFollower {
         } else {
             self.speed.order(u_d, v.state[3], dt, v.ship.max_rps)
         };
+    }
+}
+
+/// A bend's planned turn as the route helmsman sails it: its arc, how far before the lanes'
+/// corner the wheel goes over (`turn::planned_wheel_over`), and the distance sailed
+/// in the plan's lag, by which it wheels over earlier, m.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlannedTurn {
+    pub arc: Turning,
+    pub wheel_over_m: f64,
+    pub lead_m: f64,
+}
+
+impl PlannedTurn {
+    /// The turn of the bend after segment `k` of `track` for a ship of `beam_m` with
+    /// settings `params`: the plan its fit names ([`RouteParams::plan_for`]), if that finds a
+    /// wheel-over; None for a bend sailed by line of sight.
+    pub fn of(track: &Track, params: &RouteParams, k: usize, beam_m: f64) -> Option<Self> {
+        let (plan, lead_m) = params.plan_for(track.fits(k))?;
+        let wheel_over_m = super::turn::planned_wheel_over(&plan, track, k, beam_m)?;
+        let bend = track.bend(k);
+        let (from, to) = (track.direction_rad(k), track.direction_rad(bend.onto));
+        Some(PlannedTurn {
+            arc: Turning::new(bend.corner, from, to, plan),
+            wheel_over_m,
+            lead_m,
+        })
     }
 }
 

@@ -493,7 +493,7 @@ impl Traffic {
                 t.min_bank_m = t.min_bank_m.min(b.distance_to_toe_m - 0.5 * v.ship.beam);
             }
             if let Some(r) = h.route() {
-                let off = track::off_path_m(r, r.segment, [v.state[0], v.state[1]], v.ship.beam);
+                let off = track::off_path_m(r, r.segment, [v.state[0], v.state[1]]);
                 t.max_cross_track_m = t.max_cross_track_m.max(off);
                 if let Some(p) = &part {
                     let share = off / fw.legs[p.leg].bottom_width_m;

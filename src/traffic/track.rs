@@ -125,15 +125,14 @@ pub fn near_segments(t: &Track, k: usize) -> std::ops::RangeInclusive<usize> {
     first.saturating_sub(1)..=(k + 1).min(last)
 }
 
-/// How far `p` is off the path the route helmsman `r` of a ship of `beam_m` sails about
-/// segment k, m: the nearer of its lane ([`off_lane_m`]) and the arc of each planned turn at
-/// the bends there (a ship cannot sail a lane's corner: the path it is steered along turns on
-/// its planned radius, [`crate::helm::turn`]). A bend sailed by line of sight has no arc.
-pub fn off_path_m(r: &RouteFollower, k: usize, p: [f64; 2], beam_m: f64) -> f64 {
-    let t = &*r.track;
-    near_segments(t, k)
-        .filter_map(|j| r.planned_turning(j, beam_m)?.off_arc_m(p))
-        .fold(off_lane_m(t, k, p), f64::min)
+/// How far `p` is off the path the route helmsman `r` sails about segment k, m: the nearer
+/// of its lane ([`off_lane_m`]) and the arc of each planned turn at the bends there (a ship
+/// cannot sail a lane's corner: the path it is steered along turns on its planned radius,
+/// [`crate::helm::turn`]). A bend sailed by line of sight has no arc.
+pub fn off_path_m(r: &RouteFollower, k: usize, p: [f64; 2]) -> f64 {
+    near_segments(&r.track, k)
+        .filter_map(|j| r.turns[j]?.arc.off_arc_m(p))
+        .fold(off_lane_m(&r.track, k, p), f64::min)
 }
 
 /// The time to sail a track at `speed` held to each segment's limit, s.
