@@ -1,6 +1,6 @@
-//! `helm::colreg`: the route helmsman's collision avoidance in a channel (issue 7; studies.md
-//! section 5), acting on the most pressing threat the world found among a vessel's neighbours
-//! ([`super::threat`]).
+//! `helm::colreg`: the route helmsman's collision avoidance in a channel, by the rules of
+//! COLREG (IMO 1972, as amended) and README "Collision avoidance", acting on the most pressing
+//! threat the world found among a vessel's neighbours ([`super::threat`]).
 //!
 //! What the helmsman does, by its part in the encounter:
 //! - head-on (rule 14): it moves to starboard of its lane by what the CPA lacks of the passing distance (plus a beam,
