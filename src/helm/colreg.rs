@@ -24,8 +24,13 @@
 //!   closing speed), it passes on the other
 //!   ship's port side, the agreement of rule 34(c) taken as given (the decision is logged as
 //!   the signal), and holds that move until it is well past (the time to close the range and
-//!   two of its own lengths more at the speed it closes at, and `clear_s`). Where the reach is too narrow it does not pass: the keeping of
-//!   distance to the ship ahead in its lane holds it back ([`super::route`]);
+//!   two of its own lengths more at the speed it closes at, and `clear_s`). Where the reach is
+//!   too narrow it does not pass, nor does it pass a ship that is stopped (waiting for a
+//!   reach or a gap, or stranded: a port holds the traffic behind an incident until it is
+//!   cleared): the keeping of distance to the ship ahead holds it back ([`super::route`]).
+//!   Measured on the bundled harbour (6 h): a ship passing two ships stranded in the middle
+//!   of the outer channel took the port side of its own lane, the side they lay on, and ran
+//!   into them;
 //! - a close pass with no encounter class (rule 8): away from the other ship, unless passing
 //!   it;
 //! - being overtaken by a ship that is passing by agreement (its helmsman's behaviour is
@@ -200,7 +205,8 @@ impl Avoider {
                 // agreement (rule 9(e), the signals of rule 34(c)), on the other's port side,
                 // held until it is passed (about as long again as it takes to come up).
                 Role::Overtaking
-                    if room(Side::Port) - at >= abreast + a.threat.passing_distance_m
+                    if !s.other_stopped
+                        && room(Side::Port) - at >= abreast + a.threat.passing_distance_m
                         && (self.overtaking()
                             || own.speed_m_s * pass_s(&t.cpa, a.length_m)
                                 <= own.straight_ahead_m) =>
@@ -210,10 +216,11 @@ impl Avoider {
                     self.hold_until_s = self.hold_until_s.max(passed);
                     rule = "rule 13, 34(c)(i)";
                 }
-                // Holding back where the reach is too narrow to pass: behind the ship ahead,
-                // in the lane or not (a ship stopped across the lane, or on the bank, is
-                // not the lane's ship ahead, but it is in the way).
-                Role::Overtaking if !self.overtaking() => {
+                // Holding back where the reach is too narrow to pass, or behind a ship that
+                // is stopped (waiting, or stranded: not passed, whatever the room): behind
+                // the ship ahead, in the lane or not (a ship stopped across the lane, or on
+                // the bank, is not the lane's ship ahead, but it is in the way).
+                Role::Overtaking if !self.overtaking() || s.other_stopped => {
                     rule = "rule 9(e)";
                     hold_back = Some((t.cpa.range_m, t.cpa.relative_speed_m_s));
                 }
@@ -382,6 +389,7 @@ mod tests {
             },
             other_id: 1,
             other_overtaking: false,
+            other_stopped: false,
         }
     }
 
@@ -498,5 +506,17 @@ mod tests {
         passing.orders(&a, Some(seen), &open_water, &own(0.0), 0.0, 1.0, &mut d);
         let o = passing.orders(&a, Some(seen), &open_water, &bend(100.0), 1.0, 1.0, &mut d);
         assert_eq!(o.hold_back, None);
+        // A ship that is stopped (waiting, or stranded) is not passed, room or not; nor
+        // passed on by a ship already passing when it stops: both hold back behind it.
+        let stopped = Seen {
+            other_stopped: true,
+            ..seen
+        };
+        let o =
+            Avoider::default().orders(&a, Some(stopped), &open_water, &own(0.0), 0.0, 1.0, &mut d);
+        assert_eq!(o.hold_back, Some((600.0, 3.0)));
+        assert_eq!(o.offset_m, 0.0);
+        let o = passing.orders(&a, Some(stopped), &open_water, &own(0.0), 2.0, 1.0, &mut d);
+        assert_eq!(o.hold_back, Some((600.0, 3.0)));
     }
 }

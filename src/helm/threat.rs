@@ -1,4 +1,4 @@
-//! `helm::threat`: what a helmsman makes of a neighbour (issue 7; studies.md section 5). For
+//! `helm::threat`: what a helmsman makes of a neighbour (README "Collision avoidance"). For
 //! each neighbour within perception range it works out:
 //! - the closest point of approach: its time (TCPA) and distance (DCPA), with both ships holding
 //!   their present velocities over ground;
@@ -20,6 +20,13 @@
 use crate::interaction::ship_ship::Hull;
 use crate::interaction::ship_ship::colreg::{self, Encounter};
 use crate::interaction::ship_ship::domain::Domain;
+
+/// Speed under which a vessel is stopped, m/s (waiting, or stranded): a threat that is
+/// stopped is waited behind, not passed ([`super::colreg`]); the traffic broadcasts it to the
+/// ships behind ([`crate::traffic::broadcast`]) and a departure does not wait for it
+/// ([`crate::traffic::departure`]). A choice: a ship under way at its dead-slow speed makes
+/// 1-2 m/s, a ship stopping in the water takes minutes to lose the last few tenths.
+pub const STOPPED_M_S: f64 = 0.3;
 
 /// A ship's position and velocity over ground, [north, east].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -210,6 +217,8 @@ pub struct Seen {
     /// The other ship was overtaking by agreement at the last step (its helmsman's
     /// behaviour): the signal of rule 34(c)(i) heard.
     pub other_overtaking: bool,
+    /// The other ship is stopped (slower than [`STOPPED_M_S`]): waiting, or stranded.
+    pub other_stopped: bool,
 }
 
 /// The threat `other` is to `own`, if any: within perception range, closing, and passing

@@ -7,10 +7,16 @@
 //! (a choice: excepting ships overtaking by agreement gave 474 hull contacts in the harbour's
 //! 6 h x 8 against 450 without the exception): it waits for the incident to be cleared.
 //!
-//! On a track: a stranded hull is in the lane where its midship is within half the own beam,
-//! a quarter of it more, and the half width the stranded hull presents across the segment
+//! On a track: a stopped hull is in the lane where its midship is within half the own beam,
+//! a quarter of it more, and the half width the stopped hull presents across the segment
 //! (half its length times |sin| of its angle to the segment, half its beam times |cos|) of the
-//! segment, as [`crate::world::pairs::ahead_of`] takes a ship in the lane. Its place is its
+//! segment, as [`crate::world::pairs::ahead_of`] takes a ship in the lane. A stranded hull is
+//! in the way within the helmsman's passing distance of that half width and half the own beam,
+//! if that is more (a ship does not pass an incident closer than it passes a ship under way;
+//! one in the middle of a channel is passed by a small ship in its lane and waited for by a
+//! large one). Measured on the bundled harbour (6 h): two ships stranded 50-70 m off an inland
+//! ship's lane, outside the quarter beam, were not broadcast to it, and its helmsman tried to
+//! pass them. Its place is its
 //! midship's projection on the first such segment from the vessel's own on, and its half
 //! length along the track is the same hull's half extent along it. A vessel on an earlier
 //! segment keeps its distance to the start of the obstacle's segment: it waits before the
@@ -34,9 +40,7 @@ use crate::fairway::dist;
 use crate::helm::los::Track;
 use crate::world::World;
 
-/// Speed through the water under which a vessel is stopped, m/s (the departure gap's
-/// "under way" threshold, [`super::departure`]).
-pub const STOPPED_M_S: f64 = 0.3;
+pub use crate::helm::threat::STOPPED_M_S;
 
 /// How often the broadcast is renewed for the stopped vessels, s (a choice: a ship comes to a
 /// stop, or gets under way, over minutes).
@@ -102,9 +106,20 @@ impl Obstacle {
     }
 }
 
+/// How far beyond half the own beam and the half width a hull presents across the lane a
+/// stopped hull is still in the lane, own beams (module header).
+pub const IN_LANE_B: f64 = 0.25;
+
 /// Where each of `obstacles` lies on `track` from segment `from` on, for a vessel of beam
-/// `beam_m`; those in no segment's lane are left out (module header).
-pub fn on_track(track: &Track, from: usize, beam_m: f64, obstacles: &[Stranded]) -> Vec<Obstacle> {
+/// `beam_m` that passes other ships at `passing_m`; those in no segment's lane (or, stranded,
+/// beyond its passing distance) are left out (module header).
+pub fn on_track(
+    track: &Track,
+    from: usize,
+    beam_m: f64,
+    passing_m: f64,
+    obstacles: &[Stranded],
+) -> Vec<Obstacle> {
     obstacles
         .iter()
         .filter_map(|o| {
@@ -114,7 +129,12 @@ pub fn on_track(track: &Track, from: usize, beam_m: f64, obstacles: &[Stranded])
                 let angle = o.heading - track.direction_rad(k);
                 let (s, c) = (angle.sin().abs(), angle.cos().abs());
                 let across = 0.5 * (o.lpp_m * s + o.beam_m * c);
-                (dist(o.at, q) < 0.75 * beam_m + across).then(|| Obstacle {
+                let margin = if o.stranded {
+                    passing_m.max(IN_LANE_B * beam_m)
+                } else {
+                    IN_LANE_B * beam_m
+                };
+                (dist(o.at, q) < 0.5 * beam_m + margin + across).then(|| Obstacle {
                     along_m: track.segment_start_m(k) + dist(a, q),
                     half_length_m: 0.5 * (o.lpp_m * c + o.beam_m * s),
                     segment_start_m: if o.stranded {
@@ -143,7 +163,11 @@ pub fn broadcast(world: &mut World) {
             .map(|(_, s)| *s)
             .collect();
         if let Some(r) = world.helms[i].route_mut() {
-            r.obstacles = on_track(&r.track, r.segment, beam, &others);
+            let passing = r
+                .params
+                .avoidance
+                .map_or(0.0, |a| a.threat.passing_distance_m);
+            r.obstacles = on_track(&r.track, r.segment, beam, passing, &others);
         }
     }
 }
@@ -179,22 +203,22 @@ mod tests {
     fn a_stranded_hull_is_placed_on_the_lanes_it_lies_in() {
         let t = track();
         let beam = 20.0;
-        let o = on_track(&t, 0, beam, &[hull([500.0, 10.0], 0.0)]);
+        let o = on_track(&t, 0, beam, 0.0, &[hull([500.0, 10.0], 0.0)]);
         assert_eq!(o.len(), 1);
         assert!(
             (o[0].along_m - 500.0).abs() < 1e-9 && (o[0].half_length_m - 60.0).abs() < 1e-9,
             "{o:?}"
         );
-        let m = on_track(&t, 0, beam, &[hull([500.0, -10.0], 0.0)]);
+        let m = on_track(&t, 0, beam, 0.0, &[hull([500.0, -10.0], 0.0)]);
         assert_eq!(m, o);
         // 0.75 B + half its beam = 25 m: 30 m off is out.
-        assert!(on_track(&t, 0, beam, &[hull([500.0, 30.0], 0.0)]).is_empty());
+        assert!(on_track(&t, 0, beam, 0.0, &[hull([500.0, 30.0], 0.0)]).is_empty());
         let across = std::f64::consts::FRAC_PI_2;
-        let x = on_track(&t, 0, beam, &[hull([500.0, 70.0], across)]);
+        let x = on_track(&t, 0, beam, 0.0, &[hull([500.0, 70.0], across)]);
         assert_eq!(x.len(), 1);
         assert!((x[0].half_length_m - 10.0).abs() < 1e-9, "{x:?}");
-        assert!(on_track(&t, 1, beam, &[hull([500.0, 10.0], 0.0)]).is_empty());
-        let second = on_track(&t, 0, beam, &[hull([2010.0, 700.0], across)]);
+        assert!(on_track(&t, 1, beam, 0.0, &[hull([500.0, 10.0], 0.0)]).is_empty());
+        let second = on_track(&t, 0, beam, 0.0, &[hull([2010.0, 700.0], across)]);
         assert!((second[0].along_m - 2700.0).abs() < 1e-9, "{second:?}");
         // A 100 m ship on the first segment stops short of the second segment's start; on
         // the second, short of the stranded hull's stern (it lies along that segment).
@@ -206,7 +230,25 @@ mod tests {
             stranded: false,
             ..hull([2010.0, 700.0], across)
         };
-        let s = on_track(&t, 0, beam, &[stopped])[0];
+        let s = on_track(&t, 0, beam, 0.0, &[stopped])[0];
         assert!((s.stop_at_m(1500.0, 100.0) - (2700.0 - 60.0 - 50.0)).abs() < 1e-9);
+    }
+
+    /// A stranded hull is in the way within the passing distance of its side and half the
+    /// own beam (60 m + 10 m + 10 m = 80 m off the lane), a stopped one only within a quarter
+    /// of the own beam of them, as before.
+    #[test]
+    fn a_stranded_hull_is_in_the_way_within_the_passing_distance() {
+        let t = track();
+        let beam = 20.0;
+        let off = |m: f64, stranded: bool| Stranded {
+            stranded,
+            ..hull([500.0, m], 0.0)
+        };
+        assert_eq!(on_track(&t, 0, beam, 60.0, &[off(30.0, true)]).len(), 1);
+        assert_eq!(on_track(&t, 0, beam, 60.0, &[off(-79.0, true)]).len(), 1);
+        assert!(on_track(&t, 0, beam, 60.0, &[off(81.0, true)]).is_empty());
+        assert!(on_track(&t, 0, beam, 60.0, &[off(30.0, false)]).is_empty());
+        assert_eq!(on_track(&t, 0, beam, 60.0, &[off(24.0, false)]).len(), 1);
     }
 }

@@ -35,7 +35,7 @@ use super::transit::LegPart;
 /// The time a departure needs at the join beyond its time to it, s.
 pub const DEPARTURE_GAP_S: f64 = 180.0;
 /// Over ground, m/s: slower, a vessel is stopped (waiting, or stranded).
-pub const UNDER_WAY_M_S: f64 = 0.3;
+pub const UNDER_WAY_M_S: f64 = crate::helm::threat::STOPPED_M_S;
 
 /// Whether a departure from node `at` along `parts` (its route's legs), entering at
 /// `entry_m` along its track at `speed_m_s`, with clearance `clear_m`, must wait for a gap

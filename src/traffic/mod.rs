@@ -11,7 +11,8 @@
 //!   is inside the fairway even at a dead-end berth), heading along the lane, at its desired
 //!   speed there (service speed within the lane's limit) with the revolutions that hold it.
 //! - It enters only when no vessel's midship is within [`ENTRY_CLEARANCE_L`] of its own
-//!   lengths of the entry point, and, entering inside a reach with a meeting rule (at a berth
+//!   lengths of the entry point, no vessel stopped or stranded lies on its track within the
+//!   distance it takes to stop from its entry speed ([`stopped_ahead`]), and, entering inside a reach with a meeting rule (at a berth
 //!   at the end of an alternating leg), when no ship coming the other way holds that reach;
 //!   until then it waits in its stream's queue, first come first served, and the wait is in
 //!   its transit record. Leaving a berth or an anchorage, it also waits for a gap in the
@@ -57,6 +58,39 @@ pub use window::Window;
 /// No vessel's midship may be within this many of an entering vessel's lengths of its entry
 /// point.
 pub const ENTRY_CLEARANCE_L: f64 = 4.0;
+
+/// Whether a vessel of `ship` (route settings `params`) entering at the start of `track` at
+/// `speed_m_s` would find a vessel stopped or stranded on its track ([`broadcast::on_track`])
+/// closer than it can stop short of: its stopping distance at the stop law's deceleration
+/// ([`crate::helm::reach::STOP_DECELERATION_M_S2`]), the follow gap and [`ENTRY_CLEARANCE_L`]
+/// of its lengths. A port's VTS holds a ship at the sea buoy, or at its berth, until the
+/// queue or the incident ahead of it has moved. Measured on the bundled harbour (6 h): a
+/// third of the hull contacts were ships let in at 10 kn some 600 m behind a queue stopped
+/// behind an incident, with 2-4 km needed to stop.
+pub fn stopped_ahead(
+    world: &World,
+    track: &Track,
+    ship: &Ship,
+    params: &RouteParams,
+    speed_m_s: f64,
+) -> bool {
+    let stopped: Vec<_> = broadcast::stranded(world)
+        .into_iter()
+        .map(|(_, s)| s)
+        .collect();
+    if stopped.is_empty() {
+        return false;
+    }
+    let passing = params
+        .avoidance
+        .map_or(0.0, |a| a.threat.passing_distance_m);
+    let stop_m = speed_m_s.powi(2) / (2.0 * crate::helm::reach::STOP_DECELERATION_M_S2)
+        + params.follow_gap_m
+        + ENTRY_CLEARANCE_L * ship.lpp;
+    broadcast::on_track(track, 0, ship.beam, passing, &stopped)
+        .iter()
+        .any(|o| o.along_m - o.half_length_m < stop_m)
+}
 
 /// A ship of the fleet mix, with the speed it sails at where no limit holds it.
 #[derive(Debug, Clone)]
@@ -360,6 +394,10 @@ impl Traffic {
         if self.reach_taken(&track, ship) {
             return Ok(Entry::Held(WaitReason::EntryNotClear));
         }
+        let u0 = entry.service_speed_m_s.min(track.speed_limit_m_s[0]);
+        if stopped_ahead(&self.world, &track, ship, params, u0) {
+            return Ok(Entry::Held(WaitReason::EntryNotClear));
+        }
         if departure::must_wait(
             &self.setup.fairway.fairway,
             &self.world,
@@ -401,7 +439,6 @@ impl Traffic {
                 "start the stream at a deeper node, or use a shallower-draught fleet",
             ));
         }
-        let u0 = entry.service_speed_m_s.min(track.speed_limit_m_s[0]);
         let (v, neutral) = underway(
             name.clone(),
             ship,

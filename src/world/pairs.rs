@@ -183,6 +183,7 @@ impl World {
                         other_id: ids[other],
                         other_overtaking: helms[other].behaviour()
                             == crate::helm::Behaviour::Overtaking,
+                        other_stopped: hulls[other].speed.abs() < threat::STOPPED_M_S,
                     });
                 }
                 let Some(p) = o.pair else { continue };
