@@ -21,7 +21,9 @@
 //!   oncoming ships for the whole pass), and where its lane runs straight, with no less room,
 //!   for the whole of the pass at its speed (a pilot does not overtake into a bend or a
 //!   narrowing; the pass takes the time to come up the range and two lengths more at the
-//!   closing speed), it passes on the other
+//!   closing speed), and where no ship is alongside to port in the water the pass moves into
+//!   (one overtaking it: measured on the bundled harbour, a feeder being passed to port by a
+//!   ferry pulled out to pass a slower ship ahead, into the ferry), it passes on the other
 //!   ship's port side, the agreement of rule 34(c) taken as given (the decision is logged as
 //!   the signal), and holds that move until it is well past (the time to close the range and
 //!   two of its own lengths more at the speed it closes at, and `clear_s`). Where the reach is
@@ -208,8 +210,10 @@ impl Avoider {
                     if !s.other_stopped
                         && room(Side::Port) - at >= abreast + a.threat.passing_distance_m
                         && (self.overtaking()
-                            || own.speed_m_s * pass_s(&t.cpa, a.length_m)
-                                <= own.straight_ahead_m) =>
+                            || (own.speed_m_s * pass_s(&t.cpa, a.length_m)
+                                <= own.straight_ahead_m
+                                && own.alongside_m[0]
+                                    >= abreast + a.threat.passing_distance_m)) =>
                 {
                     self.target_m = -abreast;
                     let passed = now_s + pass_s(&t.cpa, a.length_m) + a.clear_s;
@@ -505,6 +509,32 @@ mod tests {
         let mut passing = Avoider::default();
         passing.orders(&a, Some(seen), &open_water, &own(0.0), 0.0, 1.0, &mut d);
         let o = passing.orders(&a, Some(seen), &open_water, &bend(100.0), 1.0, 1.0, &mut d);
+        assert_eq!(o.hold_back, None);
+        // A ship alongside to port within the pass's water (104 m abeam and 78 m more), one
+        // overtaking it: it does not pull out; 200 m off, it does.
+        let beside = |m: f64| Own {
+            alongside_m: [m, f64::INFINITY],
+            ..own(0.0)
+        };
+        let o = Avoider::default().orders(
+            &a,
+            Some(seen),
+            &open_water,
+            &beside(150.0),
+            0.0,
+            1.0,
+            &mut d,
+        );
+        assert_eq!(o.hold_back, Some((600.0, 3.0)));
+        let o = Avoider::default().orders(
+            &a,
+            Some(seen),
+            &open_water,
+            &beside(200.0),
+            0.0,
+            1.0,
+            &mut d,
+        );
         assert_eq!(o.hold_back, None);
         // A ship that is stopped (waiting, or stranded) is not passed, room or not; nor
         // passed on by a ship already passing when it stops: both hold back behind it.
