@@ -39,6 +39,7 @@ use crate::units::wrap_pi;
 use crate::world::Felt;
 use crate::world::pairs::Ahead;
 
+use super::check_helm::CheckHelm;
 pub use super::route_settings::{FIXED_KD_S, FIXED_KP, RouteHelmSpec, RouteParams, UnfitBends};
 
 /// A route helmsman at work: the shared settings, and this vessel's own state.
@@ -48,8 +49,11 @@ pub struct RouteFollower {
     pub params: Arc<RouteParams>,
     /// The segment steered along.
     pub segment: usize,
-    /// The neutral rudder angle the heading keeper acts about, rad.
+    /// The neutral rudder angle the heading keeper acts about, rad: the one it entered with,
+    /// or, holding the check helm, this step's check.
     pub neutral: f64,
+    /// The check helm, if held ([`super::check_helm`]).
+    pub check: Option<CheckHelm>,
     pub speed: SpeedPi,
     /// The speed the vessel sails at where no limit holds it, m/s.
     pub service_speed_m_s: f64,
@@ -100,9 +104,11 @@ impl RouteFollower {
         let turns = (0..track.segments())
             .map(|k| PlannedTurn::of(&track, &params, k, vessel.ship.beam))
             .collect();
+        let check = params.check_helm.then(|| CheckHelm::new(neutral));
         RouteFollower {
             track,
             params,
+            check,
             segment: 0,
             neutral,
             speed,
@@ -239,7 +245,16 @@ impl RouteFollower {
         } else {
             self.move_course + (target - self.move_course).clamp(-slew, slew)
         };
-        let course = g.course + self.move_course;
+        // The check helm: the rudder that balances the steady side forces felt, and the
+        // drift it leaves, taken off the course (check_helm.rs).
+        let mut drift = 0.0;
+        if let Some(c) = self.check.as_mut() {
+            let felt_yn = [felt.bank[0] + felt.ships[0], felt.bank[1] + felt.ships[1]];
+            let check = c.update(v, felt_yn, dt);
+            self.neutral = check.rudder;
+            drift = check.drift;
+        }
+        let course = g.course + self.move_course - drift;
         let (kp, kd_s) = (p.gains.kp, p.gains.kd_at(speed_m_s));
         let keeper = HeadingKeeper {
             heading: course,

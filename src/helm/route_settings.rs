@@ -35,6 +35,13 @@ pub struct RouteHelmSpec {
     /// default, for the plain lookahead law.
     #[serde(default)]
     pub los_integral: f64,
+    /// Hold the check helm: the rudder and the drift angle that balance the bank's and the
+    /// other ships' steady side forces, worked out from the ship's own model
+    /// ([`super::check_helm`]); false, the default, the neutral angle the ship entered with
+    /// (a choice, measured there: it helps lone ships and, in traffic, sends more ships
+    /// giving way to starboard onto the bank).
+    #[serde(default)]
+    pub check_helm: bool,
     /// Speed controller's integral time, s.
     #[serde(default = "default_ti")]
     pub speed_ti_s: f64,
@@ -114,6 +121,7 @@ impl Default for RouteHelmSpec {
             kp: None,
             kd_s: None,
             los_integral: 0.0,
+            check_helm: false,
             speed_ti_s: default_ti(),
             slow_down_l: default_slow_down(),
             follow_gap_l: default_follow_gap(),
@@ -131,6 +139,8 @@ pub struct RouteParams {
     pub los: Los,
     /// The heading keeper's gains: designed for the ship ([`super::nomoto`]) or fixed.
     pub gains: Gains,
+    /// Whether the helmsman holds the check helm ([`super::check_helm`]).
+    pub check_helm: bool,
     pub speed_ti_s: f64,
     pub slow_down_m: f64,
     pub follow_gap_m: f64,
@@ -159,6 +169,7 @@ impl RouteParams {
                 integral: spec.los_integral,
             },
             gains: Gains::fixed(spec.kp.unwrap_or(FIXED_KP), spec.kd_s.unwrap_or(FIXED_KD_S)),
+            check_helm: spec.check_helm,
             speed_ti_s: spec.speed_ti_s,
             slow_down_m: spec.slow_down_l * lpp,
             follow_gap_m: spec.follow_gap_l * lpp,

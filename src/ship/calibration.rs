@@ -51,24 +51,55 @@ pub fn self_propulsion_rps(ship: &Ship, c: &StepCoefficients, u: f64) -> Option<
 /// asymmetry) needs a small angle to go straight. None if no angle within the rudder's limit
 /// does it.
 pub fn straight_course(ship: &Ship, c: &StepCoefficients, u: f64, n: f64) -> Option<(f64, f64)> {
+    straight_course_from(ship, c, u, n, (0.0, 0.0)).map(|s| (s.delta, s.v))
+}
+
+/// A straight course's rudder and drift, with how the hull's side force and yaw moment
+/// change about it: what a helmsman's check helm works from ([`crate::helm::check_helm`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Straight {
+    /// Rudder angle, rad.
+    pub delta: f64,
+    /// Drift (sway velocity), m/s.
+    pub v: f64,
+    /// d[Y, N / Lpp] / d[v, delta]: rows Y and N / Lpp, columns v (per m/s) and delta (per rad).
+    pub jacobian: [[f64; 2]; 2],
+}
+
+/// [`straight_course`] from a first guess `start` = (delta, v), with the Jacobian at the
+/// solution.
+pub fn straight_course_from(
+    ship: &Ship,
+    c: &StepCoefficients,
+    u: f64,
+    n: f64,
+    start: (f64, f64),
+) -> Option<Straight> {
     let f = |v: f64, d: f64| {
         let t = ship.forces(c, u, v, 0.0, d, n).0.total();
         [t[1], t[2] / ship.lpp]
     };
-    let scale = ship.q.max(1.0) * u.abs().max(0.1).powi(2);
-    let (mut v, mut d) = (0.0, 0.0);
-    for _ in 0..50 {
-        let r = f(v, d);
-        if r[0].abs().max(r[1].abs()) < 1e-12 * scale {
-            return (d.abs() <= ship.rudder.max).then_some((d, v));
-        }
+    let jacobian = |v: f64, d: f64, r: [f64; 2]| {
         let (hv, hd) = (1e-6 * u.abs().max(0.1), 1e-6);
         let fv = f(v + hv, d);
         let fd = f(v, d + hd);
-        let j = [
+        [
             [(fv[0] - r[0]) / hv, (fd[0] - r[0]) / hd],
             [(fv[1] - r[1]) / hv, (fd[1] - r[1]) / hd],
-        ];
+        ]
+    };
+    let scale = ship.q.max(1.0) * u.abs().max(0.1).powi(2);
+    let (mut d, mut v) = start;
+    for _ in 0..50 {
+        let r = f(v, d);
+        let j = jacobian(v, d, r);
+        if r[0].abs().max(r[1].abs()) < 1e-12 * scale {
+            return (d.abs() <= ship.rudder.max).then_some(Straight {
+                delta: d,
+                v,
+                jacobian: j,
+            });
+        }
         let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
         if det == 0.0 || !det.is_finite() {
             return None;
