@@ -42,16 +42,36 @@ pub const ONCOMING_M_S: f64 = 0.1;
 /// is its speed along `own`'s heading, never below zero: a ship stopped across the lane, or
 /// coming the other way in it, is an obstacle to stop for.
 pub fn ahead_of(own: &ship_ship::Hull, other: &ship_ship::Hull) -> Option<Ahead> {
-    let (s, c) = (own.sin_psi, own.cos_psi);
+    ahead_along(own, other, (own.sin_psi, own.cos_psi))
+}
+
+/// A ship on a route whose heading is more than this off its lane's course also looks for
+/// the ship ahead along the lane ([`ahead_along`]), deg. A choice: a ship holding its lane
+/// yaws a few degrees; an avoidance move is sailed 7 deg off.
+pub const SWUNG_OFF_LANE_DEG: f64 = 10.0;
+
+/// [`ahead_of`] along a direction `(sin, cos)` of `own`'s choosing: its lane's course, for a
+/// ship on a route swung off it by more than [`SWUNG_OFF_LANE_DEG`] (in a swing or a turn its
+/// heading points off the lane, and the ship ahead in the lane is lost from a look along it:
+/// measured in the bundled harbour's turning basin, an inland ship swinging onto its lane
+/// lost a feeder ahead that stopped, and ran into it). Only a ship going its way is taken
+/// so: one coming the other way is collision avoidance's.
+pub fn ahead_along(
+    own: &ship_ship::Hull,
+    other: &ship_ship::Hull,
+    (s, c): (f64, f64),
+) -> Option<Ahead> {
     let (dx, dy) = (other.x - own.x, other.y - own.y);
     let along = dx * c + dy * s;
     let lateral = (-dx * s + dy * c).abs();
     let lane = 0.5 * (own.beam + other.beam) + 0.25 * own.beam;
+    // The other's heading against the direction looked along.
+    let cos_between = other.cos_psi * c + other.sin_psi * s;
     (along > 0.0 && lateral < lane).then_some(Ahead {
         gap_m: along - 0.5 * (own.lpp + other.lpp),
-        speed_m_s: (other.speed * own.cos_between(other)).max(0.0),
+        speed_m_s: (other.speed * cos_between).max(0.0),
         id: 0,
-        oncoming: other.speed * own.cos_between(other) < -ONCOMING_M_S,
+        oncoming: other.speed * cos_between < -ONCOMING_M_S,
     })
 }
 
@@ -145,13 +165,27 @@ impl World {
         let work = |(k, (f, v)): (usize, (&mut Felt, &mut Vessel))| {
             let (params, own_motion) =
                 (helms[k].threat_params(), threat::Motion::of_hull(&hulls[k]));
+            // The lane's course, for a ship on a route swung off it (ahead_along).
+            let lane = helms[k]
+                .route()
+                .map(|r| r.track.direction_rad(r.segment))
+                .filter(|c| {
+                    crate::units::wrap_pi(c - hulls[k].psi).abs() > SWUNG_OFF_LANE_DEG.to_radians()
+                })
+                .map(f64::sin_cos);
             for &pk in &incidence[start[k] as usize..start[k + 1] as usize] {
                 let (i, j) = pairs[pk as usize];
                 let o = &out[pk as usize];
                 let side = usize::from(i != k);
                 f.other_ships_area_m2 += o.area[side];
                 let other = if side == 0 { j } else { i };
-                if let Some(a) = ahead_of(&hulls[k], &hulls[other])
+                let along_lane = lane
+                    .and_then(|l| ahead_along(&hulls[k], &hulls[other], l))
+                    .filter(|a| !a.oncoming);
+                if let Some(a) = [ahead_of(&hulls[k], &hulls[other]), along_lane]
+                    .into_iter()
+                    .flatten()
+                    .min_by(|a, b| a.gap_m.total_cmp(&b.gap_m))
                     && f.ahead.is_none_or(|b| a.gap_m < b.gap_m)
                 {
                     f.ahead = Some(Ahead {
