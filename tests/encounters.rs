@@ -320,6 +320,15 @@ fn at_the_passing_place_the_ship_waits_for_the_reach_to_clear() {
     // Stopped: under half a knot (0.25 m/s) for a minute or more.
     let stopped = before.iter().filter(|r| r[3].abs() < 0.25).count();
     assert!(stopped as f64 * 0.1 >= 60.0, "{stopped}");
+    // Stopped and waiting, it holds its station: it does not creep (the world keeps a ship
+    // its helmsman holds where it is; integrated at a standstill, its rudder useless, it
+    // crept sideways).
+    let held: Vec<_> = before.iter().filter(|r| r[3] == 0.0).collect();
+    assert!(held.len() as f64 * 0.1 >= 60.0, "{}", held.len());
+    for r in &held {
+        let d = (r[1] - held[0][1]).hypot(r[2] - held[0][2]);
+        assert!(d < 1e-9, "{r:?} against {:?}", held[0]);
+    }
     // Both reach their ends.
     assert!(o.traffic.transits.iter().all(|t| t.arrived_s.is_some()));
 }

@@ -275,6 +275,11 @@ impl Helm {
         }
     }
 
+    /// Whether the helmsman holds its ship's station this step ([`route::HOLD_M_S`]).
+    pub fn holding(&self) -> bool {
+        matches!(self, Helm::Route(r) if r.holding)
+    }
+
     /// Whether the helmsman has brought the vessel to the end of its route.
     pub fn arrived(&self) -> bool {
         self.route().is_some_and(|r| r.arrived)

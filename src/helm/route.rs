@@ -87,7 +87,19 @@ pub struct RouteFollower {
     pub obstacles: Vec<crate::traffic::broadcast::Obstacle>,
     /// The lateral move's course feed-forward as steered, rad (eased back: [`MOVE_SLEW_DEG_S`]).
     pub move_course: f64,
+    /// Stopped and ordered to stay stopped (waiting for a reach, a gap, or the ship ahead):
+    /// the world holds it where it is ([`HOLD_M_S`]).
+    pub holding: bool,
 }
+
+/// A route helmsman whose ship is slower than this through the water, ordered no faster,
+/// holds its station: the world keeps it where it is, stopped, until it is ordered on ([`crate::world::World::integrate`]). A choice: a ship waiting in a queue or
+/// before a reach holds its place on its engine, rudder and bow thruster, or at anchor, which
+/// narrows does not model; integrated, a ship stopped at 2 rpm with its rudder useless crept
+/// sideways onto the bank (in the bundled harbour's 6 h, 9 of 22 bank contacts were ships
+/// that had waited up to an hour in a queue). The threshold is the stopped ship's
+/// ([`super::threat::STOPPED_M_S`]).
+pub const HOLD_M_S: f64 = super::threat::STOPPED_M_S;
 
 impl RouteFollower {
     /// The helmsman of a vessel that has just entered its track, sailing at its initial surge
@@ -126,6 +138,7 @@ impl RouteFollower {
             turns,
             obstacles: Vec::new(),
             move_course: 0.0,
+            holding: false,
         }
     }
 
@@ -382,6 +395,7 @@ impl RouteFollower {
         if self.arrived {
             self.behaviour = Behaviour::Arrived;
         }
+        self.holding = u_d < HOLD_M_S && speed_m_s < HOLD_M_S && !self.arrived;
         // Stopping short of a reach, or keeping distance to a ship ahead: braking. Turning on
         // its route, with no other ship to act on, the engine kept on (speed.rs).
         let braking = wait.is_some() || keeping;

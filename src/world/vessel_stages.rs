@@ -62,9 +62,16 @@ fn forces(v: &mut Vessel, f: &mut Felt, stranded: bool, s: Setting, dt: f64) {
 }
 
 /// Stage 7 for one vessel: actuators and RK4, interaction forces held; a stranded vessel
-/// stays where it is.
-fn advance(v: &mut Vessel, stranded: bool, s: Setting, dt: f64) -> Result<(), Divergence> {
-    if stranded {
+/// stays where it is, and so does one whose helmsman holds its station
+/// ([`crate::helm::route::HOLD_M_S`]), stopped, until it is ordered on.
+fn advance(
+    v: &mut Vessel,
+    stranded: bool,
+    holding: bool,
+    s: Setting,
+    dt: f64,
+) -> Result<(), Divergence> {
+    if stranded || holding {
         v.state[3..].fill(0.0);
         v.time += dt;
         Ok(())
@@ -137,7 +144,7 @@ impl World {
     /// steps; the first divergence by vessel order is reported.
     pub fn integrate(&mut self) -> Result<(), Divergence> {
         let (s, dt) = (self.setting(), self.dt);
-        self.try_sweep(|v, _, _, st| advance(v, st, s, dt))
+        self.try_sweep(|v, _, h, st| advance(v, st, h.holding(), s, dt))
     }
 
     /// Stages 4, 5 and 6 in one sweep: each vessel's forces, its helmsman's orders and its
@@ -148,7 +155,7 @@ impl World {
         self.try_sweep(|v, f, h, st| {
             forces(v, f, st, s, dt);
             h.orders(v, f, dt);
-            advance(v, st, s, dt)
+            advance(v, st, h.holding(), s, dt)
         })
     }
 
