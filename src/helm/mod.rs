@@ -17,6 +17,7 @@ pub mod los;
 pub mod nomoto;
 pub mod passage;
 pub mod pd;
+pub mod planned_turn;
 pub mod reach;
 pub mod route;
 pub mod route_settings;
