@@ -1,4 +1,4 @@
-//! What the helmsmen cost at 10,000 vessels (issue 7: the helm stage at most 30 % of the step):
+//! What the helmsmen cost at 10,000 vessels (target: the helm stage at most 30 % of the step):
 //! a whole step of the generated traffic world with collision avoidance on and off (the
 //! difference is avoidance's cost: its threat assessment runs in the pairs stage, on the
 //! broad phase's pairs stretched ahead for perception), and the helm stage alone.

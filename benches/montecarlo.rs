@@ -1,4 +1,4 @@
-//! What a Monte Carlo encounter run costs (issue 8: 300 or more two-ship, 600 s runs a second
+//! What a Monte Carlo encounter run costs (target: 300 or more two-ship, 600 s runs a second
 //! on 2 cores): one run of the bundled thesis-meeting study on one thread, and a batch of 64
 //! runs on rayon's threads (what `narrows montecarlo` does), each from its draw to its
 //! outcome. Throughput is in runs.

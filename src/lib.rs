@@ -2,7 +2,7 @@
 //!
 //! Every vessel is a 3-degree-of-freedom manoeuvring model whose hull forces change with the
 //! water depth. This crate is the library; the `narrows` binary is a thin command line over it.
-//! Modules mirror the concepts of design.md: [`ship`] (one vessel), [`interaction`] (empirical
+//! Modules mirror the concepts of the README's "Models and their sources": [`ship`] (one vessel), [`interaction`] (empirical
 //! forces and sinkage from the surroundings), [`manoeuvre`] (the IMO standard manoeuvres),
 //! [`scenario`] (scenario files), [`record`] (tabular outputs).
 

@@ -3,9 +3,9 @@
 
 /// One international knot in m/s (1852 m per hour).
 pub const KNOT: f64 = 1852.0 / 3600.0;
-/// Standard gravity, m/s^2 (formulas.md section 0).
+/// Standard gravity, m/s^2 (README "Models and their sources").
 pub const G: f64 = 9.81;
-/// Sea water density, kg/m^3 (formulas.md section 0).
+/// Sea water density, kg/m^3 (README "Models and their sources").
 pub const RHO_SEA: f64 = 1025.0;
 
 pub fn kn_to_ms(kn: f64) -> f64 {

@@ -1,5 +1,5 @@
 //! Validity boxes of empirical models, the run's policy outside them, and the tally of
-//! evaluations outside the box (design.md, "Empirical models and their limits").
+//! evaluations outside the box (README "Models and their sources").
 //!
 //! Every regression declares the input ranges it was fitted on as a [`ValidityBox`]. When an
 //! input leaves its box the model follows the [`ValidityPolicy`]: `Clamp` (the default) evaluates
@@ -50,21 +50,21 @@ impl Range {
 /// inside a step never allocates.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Model {
-    /// Kijima et al. (1990) shallow-water factors on hull derivatives (formulas.md section 8).
+    /// Kijima et al. (1990) shallow-water factors on hull derivatives (README "Models and their sources").
     KijimaShallowWater,
-    /// Rotteveel (2013) shallow-water surge resistance factor (formulas.md section 9).
+    /// Rotteveel (2013) shallow-water surge resistance factor (README "Models and their sources").
     ShallowSurgeResistance,
-    /// A squat formula (formulas.md section 10).
+    /// A squat formula (README "Models and their sources").
     Squat(Formula),
     /// MMG propeller outside its first-quadrant open-water curve.
     MmgPropellerQuadrant,
     /// A perturbation-form polynomial hull (Fossen's Mariner) far from its reference speed.
     PerturbationSpeed,
-    /// Norrbin (1985) bank force (formulas.md section 11).
+    /// Norrbin (1985) bank force (README "Models and their sources").
     NorrbinBank,
-    /// Varyani et al. (2002) encounter (formulas.md section 12.1).
+    /// Varyani et al. (2002) encounter (README "Models and their sources").
     VaryaniEncounter,
-    /// Varyani et al. (2004) overtaking (formulas.md section 12.2).
+    /// Varyani et al. (2004) overtaking (README "Models and their sources").
     VaryaniOvertaking,
     /// A ship estimated from its particulars outside a regression's fitted range
     /// (`ship::estimate`): counted for every step the vessel sails.

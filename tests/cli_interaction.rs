@@ -1,5 +1,5 @@
 //! The binary's interaction commands and vessel scenarios, end to end: tables, CSV and JSON
-//! against formulas.md's check values, the bundled thesis cases' outputs, and bad input (exit
+//! against published check values, the bundled thesis cases' outputs, and bad input (exit
 //! code 2, the file or flag, the field and the fix, nothing written).
 
 mod common;
@@ -44,7 +44,7 @@ fn squat_table_and_json() {
     ] {
         assert!(out.contains(f), "{f}: {out}");
     }
-    // formulas.md 14.7: the thesis ship in open water at 8 kn, B3 = 0.448 m.
+    // README "Models and their sources": the thesis ship in open water at 8 kn, B3 = 0.448 m.
     let o = narrows(
         &[
             "squat",
@@ -117,7 +117,7 @@ fn varyani_csv_matches_the_thesis_case() {
     let out = text(&o.stdout);
     let mut lines = out.lines();
     assert_eq!(lines.next(), Some("xi,cy1,cn1,cy2,cn2"));
-    // formulas.md 14.10, thesis case.
+    // README "Models and their sources", thesis case.
     let want = [
         (-1.0, 0.1348, 0.0388),
         (-0.5, -0.0612, -0.0083),
@@ -154,7 +154,7 @@ fn varyani_csv_matches_the_thesis_case() {
         dir.path(),
     );
     let j: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    // formulas.md 14.10 overtaking at standard: CY2(0) = -0.2300, CN2(0) = 0.0347.
+    // README "Models and their sources" overtaking at standard: CY2(0) = -0.2300, CN2(0) = 0.0347.
     let r = &j["rows"][0];
     assert!((r["cy2"].as_f64().unwrap() + 0.23).abs() < 2e-4, "{j}");
     assert!((r["cn2"].as_f64().unwrap() - 0.0347).abs() < 2e-4);

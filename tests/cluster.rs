@@ -1,4 +1,4 @@
-//! The cluster templates of `tools/cluster/` (issue 8): the Slurm array script driven by a
+//! The cluster templates of `tools/cluster/`: the Slurm array script driven by a
 //! stand-in `sbatch` that runs each array task and then the merge as Slurm would (with
 //! SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_COUNT and SLURM_CPUS_PER_TASK set), and the
 //! Kubernetes Indexed Job's command line run as one of its pods (JOB_COMPLETION_INDEX set).

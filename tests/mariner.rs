@@ -1,5 +1,5 @@
 //! The Mariner port against its published Nomoto constants: K = 0.185 1/s and T = 107.3 s at
-//! U0 = 7.7175 m/s from the linear coefficients (MSS SIMmariner.m; formulas.md section 14.1).
+//! U0 = 7.7175 m/s from the linear coefficients (MSS SIMmariner.m; README "Models and their sources").
 //! This checks the L^2 prime system, the mass matrix of the port and the rudder sign together.
 
 use narrows::ship::library;
@@ -102,7 +102,7 @@ fn mariner_turning_matches_fossen_model() {
 }
 
 /// Fossen's Yr = -499e-5 is a total: a hydrodynamic +299e-5 and the rigid-body -m' = -798e-5
-/// (formulas.md section 1, erratum 1). In shallow water the Kijima factor must scale only the
+/// (README "Models and their sources", erratum 1). In shallow water the Kijima factor must scale only the
 /// hydrodynamic part; the centripetal term m u r does not change with depth.
 #[test]
 fn depth_scales_only_the_hydrodynamic_part_of_totals() {

@@ -1,4 +1,4 @@
-//! Monte Carlo encounter studies (issue 8): sharding and merging, a geometric known answer,
+//! Monte Carlo encounter studies: sharding and merging, a geometric known answer,
 //! reproducibility over threads, the bundled studies, and bad input.
 
 mod common;

@@ -1,6 +1,6 @@
 //! `narrows check-fairway`: the PIANC WG121 (2014) concept-design width and depth check,
 //! against examples worked by hand from the published rules (as the tables file gives them:
-//! studies.md section 2 and the commonly reproduced Tables 3.5-3.8), and its bad inputs (exit
+//! README "Harbour throughput and risk studies" and the commonly reproduced Tables 3.5-3.8), and its bad inputs (exit
 //! code 2, the file and the field, nothing printed).
 
 mod common;

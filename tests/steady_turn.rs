@@ -1,4 +1,4 @@
-//! The thesis polynomial against formulas.md section 14.4 (DERIVED): steady turns of the hull
+//! The thesis polynomial against README "Models and their sources": steady turns of the hull
 //! and rudder alone, Y'q - m' r' = 0 and N'q = 0, xg = 0, tau' = 0, deep water, u' = 1; and the
 //! linear stability index C' = Y'v N'r - N'v (Y'r - m').
 

@@ -305,13 +305,13 @@ fn squat_with_static_trim() {
         .fold(f64::NEG_INFINITY, f64::max)
         - late.iter().map(|r| r.squat_m).fold(f64::INFINITY, f64::min);
     assert!(spread < 1e-3, "{spread}");
-    // Barrass (B3) and Tuck/Hooft both near 0.1 m at 2 m/s (formulas.md 14.7: 0.112 m at 4 kn
+    // Barrass (B3) and Tuck/Hooft both near 0.1 m at 2 m/s (README "Models and their sources": 0.112 m at 4 kn
     // for B3, 0.103 m for Hooft's maximum at 2 m/s).
     assert!((zero.squat_m - 0.106).abs() < 0.01, "{}", zero.squat_m);
     let tuck = zero.extra_squat[0];
     assert!((tuck.max_m() - 0.103).abs() < 0.005, "{tuck:?}");
     // Tuck/Hooft trims by the head (T_aft - T_fwd < 0), as the thesis reports for this Cb,
-    // by 0.025 deg at 2 m/s (formulas.md 14.7), and the static trim adds to it.
+    // by 0.025 deg at 2 m/s (README "Models and their sources"), and the static trim adds to it.
     assert!(
         (-tuck.trim_m / 120.0 - 0.0251f64.to_radians()).abs() < 1e-5,
         "{tuck:?}"

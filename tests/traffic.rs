@@ -320,7 +320,7 @@ fn the_generated_benchmark_world_has_a_busy_ports_density() {
         w.step().unwrap();
     }
     let s = narrows::traffic::bench::stats(&w);
-    // Issue 5: on average at most five neighbours within interaction range.
+    // The scale target: on average at most five neighbours within interaction range.
     assert!(
         s.neighbours_per_vessel > 2.0 && s.neighbours_per_vessel <= 5.0,
         "{s:?}"

@@ -1,4 +1,4 @@
-//! The navigable water of a fairway and what a vessel sees of it (design.md step 1, "sense").
+//! The navigable water of a fairway and what a vessel sees of it (README "Models and their sources", World).
 //!
 //! Each centreline segment of a leg is a corridor: the capsule of radius W/2 (half the bottom
 //! width, out to the bank toes) around the segment. The water is the union of the corridors,

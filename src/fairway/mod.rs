@@ -3,7 +3,7 @@
 //!
 //! Two file formats build the same [`Fairway`]: TOML ([`toml_file`]) for hand-written fairways
 //! and GeoJSON ([`geojson_file`]) for fairways drawn in a GIS. Coordinates inside are local
-//! metres, x north and y east (design.md, "Frames and units"), from an optional geodetic origin
+//! metres, x north and y east (README "Models and their sources"), from an optional geodetic origin
 //! that is kept so that outputs can give latitude and longitude ([`projection`]).
 //! [`geometry::Geometry`] answers what a vessel sees of the water; [`route`] finds routes.
 //!

@@ -1,5 +1,5 @@
 //! A helmsman's decisions: each one is kept with its time, the part it took, the rule that
-//! drove it, why, and against whom, and goes to the run log as an event (issue 7: "every
+//! drove it, why, and against whom, and goes to the run log as an event (target: "every
 //! decision is an event, with its rule, its reason and its counterpart").
 
 use super::threat::Role;

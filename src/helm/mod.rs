@@ -1,4 +1,4 @@
-//! Helmsmen: what orders the rudder and the engine (design.md step 5).
+//! Helmsmen: what orders the rudder and the engine (README "Models and their sources", World).
 //!
 //! Helmsmen of a vessel scenario: none (the initial orders hold), constant orders, and the
 //! proportional-derivative heading keeper of thesis section 4.2.2 ([`pd`]); the traffic's

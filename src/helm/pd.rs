@@ -7,7 +7,7 @@
 //! keeps the ship straight in its initial water ([`crate::ship::calibration::straight_course`]):
 //! a helmsman knows his ship's "midships". Without it a hull with constant terms (the thesis
 //! ship's Y'0, N'0) would be held with a steady heading error of delta_0 / Kp and drift sideways. Sign: a positive rudder turns to starboard
-//! (formulas.md section 0), so a heading to port of the reference (error > 0) orders starboard
+//! (README "Models and their sources"), so a heading to port of the reference (error > 0) orders starboard
 //! rudder. The thesis gives no gains; the defaults Kp = 1 rad/rad and Kd = 20 s are a choice: at
 //! the thesis ship's 2 m/s they keep the heading with a lightly damped swing, as the thesis's
 //! Fig 4.12 shows ("it oscillates the trajectory trying to maintain the reference heading").

@@ -1,4 +1,4 @@
-//! The reach's meeting rules, as the route helmsman keeps them (issue 7; studies.md section
+//! The reach's meeting rules, as the route helmsman keeps them (README "Harbour throughput and risk studies" section
 //! 5, "waiting at a passing place when the reach's meeting rule forbids meeting").
 //!
 //! A leg with a meeting rule (`traffic = "alternating"`: ships never meet in it; or a

@@ -1,4 +1,4 @@
-//! Scripted orders (issue 7): a timeline of orders given to a vessel, each taking effect at a
+//! Scripted orders: a timeline of orders given to a vessel, each taking effect at a
 //! time or a position, over its own helmsman (`[[vessel]] orders = [...]`, or
 //! `[[traffic.arrivals]] orders = [...]` for every vessel of a stream).
 //!

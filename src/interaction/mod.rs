@@ -1,5 +1,5 @@
 //! Empirical forces and sinkage from the surroundings. Each model is one file with its source,
-//! equations, validity box and tests (design.md, "Shape of an empirical model's file").
+//! equations, validity box and tests (README "Models and their sources").
 
 pub mod bank;
 pub mod ship_ship;
@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 
 /// The models a run uses for each effect (a scenario's `[models]` table). The defaults are
 /// written here: Barrass 2004 squat, the Norrbin vertical-bank force, Varyani's ship-to-ship
-/// equations with the default choices of formulas.md 12.3, Fujii's harbour domain.
+/// equations with the default choices of README "Models and their sources", Fujii's harbour domain.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Models {

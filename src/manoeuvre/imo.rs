@@ -1,5 +1,5 @@
 //! IMO MSC.137(76), "Standards for ship manoeuvrability" (2002), criteria of section 5.3, as
-//! formulas.md section 14.1 quotes them (checked at imorules.com):
+//! README "Models and their sources" quotes them (checked at imorules.com):
 //! - turning ability, 35 deg rudder: advance <= 4.5 L, tactical diameter <= 5 L;
 //! - initial turning, 10 deg rudder: <= 2.5 L travelled by a 10 deg heading change;
 //! - 10/10 zig-zag: first overshoot <= 10 deg (L/V < 10 s), <= 20 deg (L/V >= 30 s), else

@@ -1,7 +1,7 @@
 //! The concept-design depth check: the leg's depth against T + the largest squat of every
 //! formula of [`crate::interaction::squat`] + a net underkeel allowance (the fleet file's
 //! `net_ukc_m`), with the concept h/T guidance by wave exposure and a warning at a depth Froude
-//! number Fnh = V / sqrt(g h) of 0.7 and above (studies.md section 2).
+//! number Fnh = V / sqrt(g h) of 0.7 and above (README "Harbour throughput and risk studies").
 
 use serde::Serialize;
 

@@ -1,5 +1,5 @@
 //! The PIANC WG121 (2014) concept-design check of a fairway's legs for a fleet's ship classes
-//! (PIANC (2014) Harbour Approach Channels Design Guidelines, Report No. 121; studies.md
+//! (PIANC (2014) Harbour Approach Channels Design Guidelines, Report No. 121; README "Harbour throughput and risk studies"
 //! section 2). The tables are data ([`tables`]): values as given by public implementations,
 //! to be confirmed against the report.
 //!

@@ -1,4 +1,4 @@
-//! Scenario files (TOML): one format for every run (design.md, "Scenarios").
+//! Scenario files (TOML): one format for every run (README "Models and their sources").
 //!
 //! This first version holds what a single-vessel study needs: the simulation settings and a
 //! list of standard manoeuvres, each with its ship, water and orders. Later issues add

@@ -1,5 +1,5 @@
 //! Four-quadrant propeller thrust, thesis eqs 2.9-2.10 (a Sutulo-type fit in the hydrodynamic
-//! pitch angle beta); canonical form and check values in formulas.md sections 6 and 14.8.
+//! pitch angle beta); canonical form and check values in README "Models and their sources".
 //!
 //!   uA = u (1 - wp),  vcp = 0.7 pi Dp n  (n signed, rev/s),  VB^2 = uA^2 + vcp^2
 //!   cB = vcp / VB,  sB = uA / VB
@@ -7,7 +7,7 @@
 //!      = CccT |cB| cB + CssT |sB| sB    otherwise
 //!   T  = (rho/2) Ad CT VB^2,  Ad = pi Dp^2 / 4;   Xp = (1 - tp) T for T > 0, Xp = T for T <= 0
 //!
-//! Choice (formulas.md section 6, MED): the thrust deduction (1 - tp) applies to positive
+//! Choice (README "Models and their sources", MED): the thrust deduction (1 - tp) applies to positive
 //! thrust only; astern thrust acts on a hull without the suction a working propeller causes.
 //! Not in the thesis: Dp, wp, tp and the design rpm; each ship file gives them.
 
@@ -91,7 +91,7 @@ pub fn effective_thrust(thrust: f64, thrust_deduction: f64) -> f64 {
 mod tests {
     use super::*;
 
-    /// formulas.md section 14.8, first-quadrant table (Dp = 1 m, n = 1 rps).
+    /// README "Models and their sources", first-quadrant table (Dp = 1 m, n = 1 rps).
     #[test]
     fn table_14_8_first_quadrant() {
         let f = Fit::default();
@@ -114,7 +114,7 @@ mod tests {
         }
     }
 
-    /// formulas.md section 14.8, other quadrants.
+    /// README "Models and their sources", other quadrants.
     #[test]
     fn table_14_8_other_quadrants() {
         let f = Fit::default();
@@ -131,7 +131,7 @@ mod tests {
         }
     }
 
-    /// The two branches meet at the switch (formulas.md section 14.8: 0.00031 and 0.00014).
+    /// The two branches meet at the switch (0.00031 and 0.00014).
     #[test]
     fn branches_meet_at_the_switch() {
         let f = Fit::default();

@@ -1,6 +1,6 @@
 //! Fixed-step integration of one vessel's rigid-body state.
 //! RK4 is the default; explicit Euler reproduces the thesis (which used Euler at dt = 0.05 s
-//! near banks and 0.5 s for ship-ship runs, formulas.md section 1).
+//! near banks and 0.5 s for ship-ship runs, README "Models and their sources").
 
 use serde::{Deserialize, Serialize};
 

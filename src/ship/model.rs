@@ -2,7 +2,7 @@
 //! actuators, with the design point calibrated to self-propulsion (see [`super::calibration`]).
 //!
 //! Equations of motion, with the body origin at midship and v the sway velocity there
-//! (formulas.md section 1):
+//! (README "Models and their sources"):
 //!
 //! ```text
 //! M [du/dt, dv/dt, dr/dt]^T = F_hull + F_rudder + F_propeller + F_coriolis + F_external
@@ -165,7 +165,7 @@ impl Ship {
             HullSpec::Polynomial(h) => {
                 let a = match h.added_mass {
                     AddedMassSpec::ThesisEq28 {} => {
-                        // Eq 2.8, multiplicative reading (formulas.md section 5).
+                        // Eq 2.8, multiplicative reading (README "Models and their sources").
                         let k11 = 0.5 * t / l;
                         let k22 = 2.0 * t / b * (1.0 - 0.5 * b / l);
                         let k66 = 2.0 * t / b * (1.0 - 1.6 * b / l);

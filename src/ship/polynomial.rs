@@ -1,12 +1,12 @@
 //! Polynomial (Abkowitz/Taylor) hull: any set of named cubic coefficients, thesis eqs 2.3-2.7
-//! with the errata of formulas.md sections 1-3.
+//! with the errata of README "Models and their sources"-3.
 //!
 //!   X'q = sum_i X'_i u'^a v'^b r'^c dR^e,  likewise Y'q and N'q         (eq 2.5, generalised)
 //!   Xq = X'q (rho/2) V^2 A,  Yq = Y'q (rho/2) V^2 A,  Nq = N'q (rho/2) V^2 A L          (eq 2.3)
 //!   A = L T (the thesis's prime system) or L^2 (Chislett & Strom-Tejsen / Fossen)
 //!   u' = u/V (absolute) or (u - U0)/V (perturbation, Fossen's Mariner); v' = v/V; r' = r L/V
 //!
-//! Coefficient construction (eq 2.6, formulas.md section 3), applied in this order:
+//! Coefficient construction (eq 2.6, README "Models and their sources"), applied in this order:
 //! - on loading: the published rudder sign on every term odd in dR, the kappa adjustment factors,
 //!   and K_R on every rudder term;
 //! - once per step: the trim corrections (1 + b tau') of Inoue et al. (1981) on Y'v, Y'r, N'v,
@@ -27,7 +27,7 @@
 //! is the default and the design point. The coefficients were measured about U0, and its speed terms are a
 //! linearisation there (Fossen's Yv v' + Yvu v' u' = Yv v'(1 + u'), whose damping vanishes at
 //! u' = -1 and reverses below). Validity box (our choice; the PMM speed range is not published
-//! in formulas.md): u' = (u - U0)/V in [-0.5, 0.5], speeds straight ahead from 2/3 U0 to 2 U0.
+//! in README "Models and their sources"): u' = (u - U0)/V in [-0.5, 0.5], speeds straight ahead from 2/3 U0 to 2 U0.
 //! Under `Clamp` u' is held in the box, so a slowing ship keeps half its damping instead of
 //! losing it; under `Extrapolate` it is not. The use outside is counted per step.
 //!
@@ -199,7 +199,7 @@ impl PolynomialHull {
         );
         let resistance_k = match spec.resistance {
             // X'uu u'^2 (rho/2) V^2 L T with X'uu = -C_TL m' is R = C_TL m u^2 / L
-            // (formulas.md section 3, note a).
+            // (README "Models and their sources", note a).
             ResistanceSpec::CTl { c_tl } => c_tl * mass_kg / lpp_m,
             ResistanceSpec::Calibrated {} => 0.0,
         };

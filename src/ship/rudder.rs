@@ -1,4 +1,4 @@
-//! Rudder actuator, thesis eq 2.11 corrected (formulas.md section 7): a steering gear with a
+//! Rudder actuator, thesis eq 2.11 corrected (README "Models and their sources"): a steering gear with a
 //! dead band, an angle limit, a rate limit, a gear time lag and anti-windup.
 //!
 //!   d**  = d*                   if |d*| <= dm,   (dm + d0) sign(d*) otherwise   (anti-windup)
@@ -8,7 +8,7 @@
 //!   after each step dR = clip(dR, -dm, dm)
 //!
 //! It is integrated with explicit Euler once per world step, and the angle is held through the
-//! RK4 stages of the hull (a zero-order hold). The check values of formulas.md section 14.9 are
+//! RK4 stages of the hull (a zero-order hold). The check values of README "Models and their sources" are
 //! Euler at dt = 0.05 s.
 //! Defaults: dm = 35 deg and em = 2.32 deg/s (SOLAS II-1/29.3.2: 35 deg one side to 30 deg the
 //! other in 28 s). The thesis gives no d0 or TR; our defaults are d0 = 0 deg and TR = 1 s
@@ -105,7 +105,7 @@ impl Actuator {
 mod tests {
     use super::*;
 
-    /// The parameters of formulas.md section 14.9.
+    /// The parameters of README "Models and their sources".
     fn gear() -> Actuator {
         Actuator::from(&RudderSpec {
             max_deg: 35.0,
@@ -125,7 +125,7 @@ mod tests {
         a.to_degrees()
     }
 
-    /// formulas.md section 14.9, every row.
+    /// README "Models and their sources", every row.
     #[test]
     fn table_14_9() {
         assert!((run(10.0, 0.0, 2.0) - 4.982).abs() < 2e-3);

@@ -1,6 +1,6 @@
 //! One vessel: a ship model, its state and actuators, and what it feels of the water.
 //!
-//! A step (design.md, "One step of the world", for one vessel):
+//! A step (README "Models and their sources", World, for one vessel):
 //! 1. sense: the selected squat formula, from the water's cross-section and the ships passing
 //!    in it, gives Teff = T + maximum squat (eq 2.16); the Kijima factors and the surge-resistance factor are evaluated from Teff and the local depth
 //!    and folded into the per-step coefficients. This happens once per step, not once per RK4

@@ -1,5 +1,5 @@
 //! One run of a Monte Carlo encounter study: its draws, its two-ship world, and what came of
-//! it (studies.md sections 3 and 4).
+//! it (README "Harbour throughput and risk studies").
 //!
 //! A run's parameters are drawn from its own stream ([`super::sampling::run_rng`]), always in
 //! this order, so that a run depends on the master seed and its id alone: the ship pair, the

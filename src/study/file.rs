@@ -1,4 +1,4 @@
-//! Study files (TOML): a Monte Carlo encounter study (issue 8; studies.md section 4).
+//! Study files (TOML): a Monte Carlo encounter study (README "Monte Carlo encounter studies").
 //!
 //! ```toml
 //! [study]
@@ -115,7 +115,7 @@ fn default_worst() -> usize {
     3
 }
 
-/// The encounter type (DNV's sectors: studies.md section 4).
+/// The encounter type (DNV's sectors: README "Monte Carlo encounter studies").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum EncounterKind {

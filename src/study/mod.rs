@@ -1,4 +1,4 @@
-//! Studies over many runs (issues 8 and 9; studies.md sections 1, 3, 4 and 6).
+//! Studies over many runs (issues 8 and 9; README "Harbour throughput and risk studies").
 //!
 //! A Monte Carlo encounter study ([`file`]: the study file) samples two-ship encounters
 //! ([`sampling`]: the distributions; [`encounter`]: one run; [`outcome`]: what it measures), runs them

@@ -1,4 +1,4 @@
-//! The per-run rows of a study: one row a run, its draws and its outcome (issue 8, item 2).
+//! The per-run rows of a study: one row a run, its draws and its outcome.
 //! The columns, in order, are the table the README documents; units are in the names, and
 //! per-ship columns start `a_` or `b_`. NaN marks a value a run does not have (the
 //! crossing angle outside a crossing, the outcomes of a run that could not be set up).

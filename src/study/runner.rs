@@ -1,5 +1,5 @@
 //! Running a study's shard, merging the shards, and re-running its worst runs with a run log
-//! (studies.md section 6).
+//! (README "Monte Carlo encounter studies").
 //!
 //! Layout of a study's output directory:
 //! - `shards/shard-IIIII-of-NNNNN.parquet` and `.csv`: one shard's rows, in run order. Each

@@ -1,4 +1,4 @@
-//! Sampled parameters of a Monte Carlo study (issue 8; studies.md section 4): the
+//! Sampled parameters of a Monte Carlo study (README "Monte Carlo encounter studies"): the
 //! distributions a study file gives a parameter, checked, and drawn from one ChaCha12 stream
 //! per run (the master seed, set to the run's id: [`run_rng`]), so that a run's draws do not
 //! depend on which shard, thread or machine ran it, nor on the runs before it.

@@ -1,4 +1,4 @@
-//! Sharding a study's runs over a cluster (issue 8; studies.md section 6): shard i of n runs
+//! Sharding a study's runs over a cluster (README "Monte Carlo encounter studies"): shard i of n runs
 //! a contiguous block of the run ids, the blocks in shard order cover every run once, and
 //! their sizes differ by at most one, so that n shards merged by run id are the one-shard
 //! study row for row.

@@ -1,4 +1,4 @@
-//! The statistics a study reports of its runs (studies.md sections 3 and 4): a probability
+//! The statistics a study reports of its runs (README "Harbour throughput and risk studies"): a probability
 //! with its Wilson score interval (and the rule of three at zero events), and quantiles of
 //! a continuous outcome.
 //!

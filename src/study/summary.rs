@@ -1,4 +1,4 @@
-//! A study's summary from its rows (issue 8, item 3; studies.md section 4): probabilities
+//! A study's summary from its rows (README "Monte Carlo encounter studies"): probabilities
 //! with Wilson intervals (and 3/N at zero events), quantiles of the continuous outcomes, a
 //! running estimate against N, and the figures (histograms, CDFs, the running estimate).
 //!

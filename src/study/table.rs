@@ -1,5 +1,5 @@
 //! A column table, written to Parquet (for DuckDB, Polars, pandas) and CSV, and read back
-//! from Parquet (studies.md section 6).
+//! from Parquet (README "Monte Carlo encounter studies").
 //!
 //! Parquet through the `parquet` crate's column writers (no Arrow): every column required
 //! (NaN stands for "not applicable" in a float column), snappy pages, a row group per

@@ -1,4 +1,4 @@
-//! A throughput study's KPIs (studies.md sections 1 and 3), per vessel class and per reach,
+//! A throughput study's KPIs (README "Harbour throughput and risk studies"), per vessel class and per reach,
 //! over every replication.
 //!
 //! Definitions (choices where the sources leave it open):

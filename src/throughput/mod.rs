@@ -1,4 +1,4 @@
-//! Harbour throughput and risk studies (studies.md sections 1 and 3): a traffic scenario run
+//! Harbour throughput and risk studies (README "Harbour throughput and risk studies"): a traffic scenario run
 //! for some hours, in independent replications on every core, turned into the tables and
 //! KPIs that port authorities use.
 //!
@@ -69,7 +69,7 @@ pub struct ThroughputSpec {
 }
 
 /// IALA IWRAP causation factors: the share of collision candidates that collide
-/// (studies.md section 3). They depend on the location, so they are inputs; the defaults
+/// (README "Harbour throughput and risk studies"). They depend on the location, so they are inputs; the defaults
 /// are the commonly quoted ones.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

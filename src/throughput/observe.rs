@@ -1,5 +1,5 @@
 //! What a throughput study watches of a traffic run, step by step, beyond the transits the
-//! traffic keeps itself: the encounters (studies.md section 3), the queues, and each
+//! traffic keeps itself: the encounters (README "Harbour throughput and risk studies"), the queues, and each
 //! vessel's station along its leg for the time-distance diagrams.
 //!
 //! An encounter is a pair of vessels whose midships come within the encounter range

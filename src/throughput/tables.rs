@@ -7,7 +7,7 @@
 //!   start and stop time, distance, duration; then the vessel's class, the wait's reason
 //!   ([`crate::traffic::WaitReason`]), the leg, and whether it finished within the run (an
 //!   unfinished activity stops at the run's end).
-//! - `transits`: one row per arrival (studies.md section 3's transit record).
+//! - `transits`: one row per arrival (README "Harbour throughput and risk studies"'s transit record).
 //! - `encounters`: one row per encounter ([`super::observe`]).
 //! - `queue`: the vessels waiting at each queueing node, every sample interval.
 

@@ -9,7 +9,7 @@
 //! helmsman, one every [`SPACING_M`] along each lane, the two lanes staggered by half of that.
 //! Each ship then has on average about four others within the interaction range (the two
 //! next in its lane and two or three meeting in the other), the density of a busy port
-//! (issue 5: at most five), and about six within the broad phase's reach, which stretches
+//! (target: at most five), and about six within the broad phase's reach, which stretches
 //! ahead for the helmsmen's perception ([`crate::world::broad_phase::PERCEPTION_AHEAD_L`]);
 //! [`Stats`] counts the latter.
 

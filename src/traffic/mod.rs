@@ -1,7 +1,7 @@
 //! Traffic: vessels that arrive at the fairway's entrances (or leave its berths), sail their
 //! routes with the route helmsman and leave the world at their destinations.
 //!
-//! [`Traffic::step`] wraps the world's step (design.md, "One step of the world") with what
+//! [`Traffic::step`] wraps the world's step (README "Models and their sources", World) with what
 //! traffic adds around it: before it, the arrivals that are due enter, each at the start of
 //! its route's lane; after it, the vessels that have reached the end of their routes leave,
 //! and every vessel's transit record is brought up to date.

@@ -1,4 +1,4 @@
-//! One vessel's transit record (studies.md sections 1 and 3): when it was due, entered and
+//! One vessel's transit record (README "Harbour throughput and risk studies"): when it was due, entered and
 //! arrived; every wait, with where and why; every leg it sailed, with when it entered and
 //! left it; and the extremes of its passage (least under-keel clearance and where, largest
 //! sinkage, least bank distance, largest rudder and drift angle).

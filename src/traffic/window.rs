@@ -1,4 +1,4 @@
-//! Tidal windows (studies.md section 1): a vessel departs only if its net under-keel
+//! Tidal windows (README "Harbour throughput and risk studies"): a vessel departs only if its net under-keel
 //! clearance will hold the requirement on every leg of its route, at the water level when it
 //! will be there.
 //!

@@ -1,4 +1,4 @@
-//! What a vessel sees of its waterway (design.md step 1, "sense"): the local depth, each bank's
+//! What a vessel sees of its waterway (README "Models and their sources", World): the local depth, each bank's
 //! distance, side and slope, and the cross-section for the blockage.
 //!
 //! A waterway is open water of one depth, a straight channel of trapezoidal section, or a

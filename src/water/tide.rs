@@ -1,5 +1,5 @@
 //! The water level over time: a tide (or any level series: surge, a river's stage), one per
-//! fairway, added to every leg's charted depth (studies.md section 1, "water-level time
+//! fairway, added to every leg's charted depth (README "Harbour throughput and risk studies", "water-level time
 //! series"; tidal windows in [`crate::traffic::window`]).
 //!
 //! The series is given as times, s from the run's start, and levels, m above the fairway's

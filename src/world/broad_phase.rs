@@ -1,4 +1,4 @@
-//! Broad phase (design.md step 2): each hull's bounding box, inflated by its interaction
+//! Broad phase (README "Models and their sources", World): each hull's bounding box, inflated by its interaction
 //! range, goes into a parry2d bounding-volume hierarchy; the overlapping boxes are the
 //! candidate pairs, in a fixed order (i < j, sorted), so that every vessel sums its pair
 //! contributions in the same order on any machine.
@@ -11,7 +11,7 @@
 //!
 //! Choice: a hull's box is inflated by [`INTERACTION_RANGE_L`] of its own length on every
 //! side. Two boxes then overlap whenever the hulls are within 2 (L1 + L2) of each other, which
-//! covers Varyani's stagger range (|xi'| <= 4, formulas.md 12) and separations up to 4 L for
+//! covers Varyani's stagger range (|xi'| <= 4, README "Models and their sources") and separations up to 4 L for
 //! equal ships, and the passing-ship blockage of the squat.
 
 use parry2d_f64::bounding_volume::Aabb;
@@ -22,7 +22,7 @@ use parry2d_f64::partitioning::{Bvh, BvhBuildStrategy, BvhWorkspace};
 pub const INTERACTION_RANGE_L: f64 = 2.0;
 
 /// A hull's box also reaches this many of its lengths further ahead, for the helmsmen's
-/// perception (issue 7). Choice: 3 L. Two equal ships meeting end on then see each other at
+/// perception. Choice: 3 L. Two equal ships meeting end on then see each other at
 /// 11 L (1.3 km for the 120 m thesis ship; 130 s closing at 5 m/s each), enough to alter to
 /// starboard by two beams (4 L: 1.6 km, 6 % more time per step at 10,000 vessels); the
 /// ship-to-ship forces and the blockage reach no further than before (their models cut off at

@@ -1,4 +1,4 @@
-//! Events of a run (design.md step 7): grounding (UKC <= 0), bank contact, hull contact and
+//! Events of a run (README "Models and their sources", World): grounding (UKC <= 0), bank contact, hull contact and
 //! near misses (ship-domain violations, [`super::domain`]). Each is logged once when it
 //! starts, with the time it lasted; a run goes on through them, since a study wants to know
 //! how often and how long, not only whether. Vessels are named by their world ids, which stay

@@ -1,4 +1,4 @@
-//! Many vessels in one waterway: the step pipeline (design.md, "One step of the world").
+//! Many vessels in one waterway: the step pipeline (README "Models and their sources", World).
 //!
 //! [`World::step`] runs named stages ([`STAGES`]) over flat per-vessel arrays:
 //! 1. [`World::sense`]: each vessel's local water (depth, banks, cross-section);
@@ -68,7 +68,7 @@ pub use events::{Condition, Event, EventKind};
 pub use felt::Felt;
 pub use pairs::{Ahead, PairEffect, ahead_of};
 
-/// The stages of a step, in order (design.md, "One step of the world").
+/// The stages of a step, in order (README "Models and their sources", World).
 pub const STAGES: [&str; 8] = [
     "sense",
     "broad_phase",

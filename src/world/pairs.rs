@@ -1,4 +1,4 @@
-//! The pair stage (design.md step 3): every candidate pair of the broad phase evaluated once
+//! The pair stage (README "Models and their sources", World): every candidate pair of the broad phase evaluated once
 //! for both ships (blockage, Varyani's forces), in parallel into the pair workspace; then each
 //! vessel sums its own pairs' contributions, in the pairs' fixed order, in parallel.
 

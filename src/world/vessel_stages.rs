@@ -1,4 +1,4 @@
-//! The per-vessel stages (design.md steps 4-6): squat, shallow-water factors and bank force;
+//! The per-vessel stages (README "Models and their sources", World): squat, shallow-water factors and bank force;
 //! the helmsman's orders; actuators and RK4. Each reads and writes only its own vessel, so
 //! each runs on rayon's threads over the vessels, and outside profiling the three run as one
 //! sweep ([`World::vessel_stages`]), each vessel going through all three in turn.

@@ -1,4 +1,4 @@
-//! Bank effect: the sway force and yaw moment of a near bank (formulas.md section 11).
+//! Bank effect: the sway force and yaw moment of a near bank (README "Models and their sources").
 //!
 //! Choice: a vessel feels both banks of its channel, each with its own distance and side, and
 //! the forces add: on the centreline of a symmetric channel they cancel, as they must. The

@@ -1,4 +1,4 @@
-//! Norrbin (1985) bank force and moment, formulas.md section 11 (thesis eqs 3.7-3.11).
+//! Norrbin (1985) bank force and moment, README "Models and their sources" (thesis eqs 3.7-3.11).
 //!
 //!   Fn   = V / sqrt(g L)                     (length Froude number)
 //!   eta0 = B / (W0s - Y0)                    (B over the distance from the ship's centreline
@@ -12,7 +12,7 @@
 //!
 //! With s_b = +1, Y > 0 is suction toward the bank and N < 0 turns the bow away (bow-out), as
 //! the thesis describes. Source: Norrbin (1985), 26th PIANC Congress, S.I-1; the original was
-//! not available and the whole section is LOW confidence (formulas.md 11). Choices:
+//! not available and the whole section is LOW confidence (README "Models and their sources"). Choices:
 //! - Fn is the length Froude number: it gives Y/(0.5 rho V^2 L T) = 0.050 for the thesis case,
 //!   plausible; the depth Froude number would give 0.58.
 //! - The sloped-bank multipliers (3.5x to 30x) are implausible and their source is unconfirmed:
@@ -31,7 +31,7 @@ use super::Side;
 use crate::units::{G, RHO_SEA};
 use crate::validity::ValidityPolicy;
 
-pub const SLOPED_FACTORS_WARNING: &str = "the Norrbin sloped-bank factors are unconfirmed (formulas.md section 11: their source was not available, and they multiply the vertical-bank force by 3.5 to 30)";
+pub const SLOPED_FACTORS_WARNING: &str = "the Norrbin sloped-bank factors are unconfirmed (their source was not available, and they multiply the vertical-bank force by 3.5 to 30)";
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Input {
@@ -149,7 +149,7 @@ mod tests {
         }
     }
 
-    /// formulas.md section 14.11, vertical bank rows.
+    /// README "Models and their sources", vertical bank rows.
     #[test]
     fn vertical_bank_14_11() {
         for (v, y, n) in [(2.0, 107.7e3, -2.023e6), (4.0, 430.8e3, -8.092e6)] {
@@ -164,7 +164,7 @@ mod tests {
         }
     }
 
-    /// formulas.md section 14.11, sloped rows (only with the factors asked for), and eta0max.
+    /// README "Models and their sources", sloped rows (only with the factors asked for), and eta0max.
     #[test]
     fn sloped_bank_14_11() {
         for (k, y, n) in [(2.0, 378e3, -20.7e6), (3.0, 489e3, -31.5e6)] {

@@ -1,5 +1,5 @@
 //! Encounter classes for traffic statistics, by the sectors of DNV's open-source ship traffic
-//! generator (studies.md section 4; its default classification settings: theta13 = 67.5 deg,
+//! generator (README "Monte Carlo encounter studies"; its default classification settings: theta13 = 67.5 deg,
 //! theta14 = 5 deg, theta15 = 22.5 deg abaft the beam, crossing aspect limit 5 deg).
 //!
 //! With beta the relative bearing of the other ship seen from a ship (0 ahead, clockwise) and

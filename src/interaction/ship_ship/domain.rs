@@ -1,9 +1,9 @@
 //! Ship domains: the water around a ship that its navigator wants kept clear. Another ship's
-//! midship inside it is a near miss (a domain violation, studies.md section 3).
+//! midship inside it is a near miss (a domain violation, README "Harbour throughput and risk studies").
 //!
 //! Fujii & Tanaka (1971), from observed traffic in Japanese waters: an ellipse centred on the
 //! ship, its major axis along the heading. Full axes 8 L x 3.2 L at sea and 6 L x 1.6 L in
-//! harbours and narrow channels (studies.md section 3).
+//! harbours and narrow channels (README "Harbour throughput and risk studies").
 //!
 //! Choice: the harbour ellipse is the default, since narrows sails confined water; the sea
 //! ellipse is the other option. Domains are tested on the broad phase's candidate pairs, whose

@@ -1,5 +1,5 @@
 //! Ship-to-ship interaction: the pair's geometry from the two ships' states, the model's
-//! forces on both, and the blockage one ship adds to the other's squat (formulas.md section 12,
+//! forces on both, and the blockage one ship adds to the other's squat (README "Models and their sources",
 //! thesis section 3).
 //!
 //! A pair is classified by the angle between the headings: within [`PARALLEL_TOLERANCE_DEG`] of

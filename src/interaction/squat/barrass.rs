@@ -1,4 +1,4 @@
-//! Barrass squat, formulas.md section 10.1 (thesis eqs 3.1-3.2, corrected: speed in KNOTS inside
+//! Barrass squat, README "Models and their sources" (thesis eqs 3.1-3.2, corrected: speed in KNOTS inside
 //! the formula, no 0.514 factor; eq 3.1 as printed mixes B1's constant with B2's exponent).
 //!
 //!   (B1) Barrass 1979, PIANC:  delta_max = Cb S2^(2/3) Vk^2.08 / 30,   S2 = S / (1 - S)
@@ -11,12 +11,12 @@
 //! Output: the maximum squat delta_max, m, at the bow for Cb > 0.7, the stern for Cb < 0.7, level
 //! at 0.7; split into sinkage and trim in Hooft's proportions with the trim share tapered over
 //! [`TRIM_TAPER_CB`] around Cb = 0.7 (a choice: Barrass gives only the end).
-//! Validity box (formulas.md section 10.3 table): Cb 0.5-0.85; H/T 1.1-1.4 for the open-water
+//! Validity box (README "Models and their sources" table): Cb 0.5-0.85; H/T 1.1-1.4 for the open-water
 //! form; S 0.100-0.265 in a channel.
 //! B3 deeper than the open-water box: once K is clipped to 1 the formula has no depth
 //! dependence, so it would give the same squat at H/T = 100 as at 1.4. Choice, under `Clamp`:
 //! deeper than H/T = 1.4, the squat is Barrass's at the box edge scaled by Tuck's (1966) depth
-//! dependence at the same speed, S ~ Fnh^2 / sqrt(1 - Fnh^2) (formulas.md 10.2), which falls
+//! dependence at the same speed, S ~ Fnh^2 / sqrt(1 - Fnh^2) (README "Models and their sources"), which falls
 //! like 1/H and reaches 0 in deep water ([`deep_side_scale`]). Under `Extrapolate` the formula
 //! is used as it stands. B1 and B2 keep their own depth dependence through S.
 //! Speed through the water below zero (going astern) squats like ahead: Vk = |V|.
@@ -141,7 +141,7 @@ mod tests {
         i
     }
 
-    /// formulas.md section 14.7, the Barrass table: B1, B2 and B3 (with K).
+    /// README "Models and their sources", the Barrass table: B1, B2 and B3 (with K).
     #[test]
     fn barrass_table_14_7() {
         for (cb, s, vk, w1, w2, w3, kw) in [
@@ -164,7 +164,7 @@ mod tests {
         }
     }
 
-    /// formulas.md section 14.7: width of influence, and the thesis ship in open water.
+    /// README "Models and their sources": width of influence, and the thesis ship in open water.
     #[test]
     fn thesis_ship_open_water() {
         for (cb, want) in [(0.6, 10.90), (0.7, 9.50), (0.8, 8.50), (0.85, 8.15)] {

@@ -1,4 +1,4 @@
-//! Eryuzlu, Cao & D'Agnolo (1994) bow squat for full forms, formulas.md section 10.3.
+//! Eryuzlu, Cao & D'Agnolo (1994) bow squat for full forms, README "Models and their sources".
 //!
 //!   S_b = 0.298 (H^2/T) (V / sqrt(g T))^2.289 (H/T)^-2.972 Kb              [m]
 //!   Kb  = 3.1 / sqrt(W/B) if W/B < 9.61, else 1 (unrestricted)
@@ -38,7 +38,7 @@ mod tests {
     use super::super::tests::thesis_ship;
     use super::*;
 
-    /// formulas.md section 14.7: Eryuzlu with Kb = 1, thesis ship.
+    /// README "Models and their sources": Eryuzlu with Kb = 1, thesis ship.
     #[test]
     fn thesis_ship_14_7() {
         for (v, want) in [(2.0, 0.065), (4.0, 0.320)] {

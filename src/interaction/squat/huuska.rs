@@ -1,4 +1,4 @@
-//! Huuska (1976) / Guliev (1971) bow squat with a blockage correction, formulas.md section 10.3.
+//! Huuska (1976) / Guliev (1971) bow squat with a blockage correction, README "Models and their sources".
 //!
 //!   S_b = 2.4 Vol / Lpp^2 * Fnh^2 / sqrt(1 - Fnh^2) * Ks
 //!   Ks = 7.45 s1 + 0.76  if s1 > 0.03;   Ks = 1  if s1 <= 0.03 (unrestricted)
@@ -40,7 +40,7 @@ mod tests {
     use super::super::tests::thesis_ship;
     use super::*;
 
-    /// formulas.md section 14.7: Huuska at 4 m/s for s1 = 0.02, 0.10 and 0.20.
+    /// README "Models and their sources": Huuska at 4 m/s for s1 = 0.02, 0.10 and 0.20.
     #[test]
     fn thesis_ship_14_7() {
         for (s1, kw, want) in [

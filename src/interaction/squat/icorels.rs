@@ -1,4 +1,4 @@
-//! ICORELS (1980) bow squat in unrestricted water, formulas.md section 10.3 (PIANC 1997, 2014).
+//! ICORELS (1980) bow squat in unrestricted water, README "Models and their sources" (PIANC 1997, 2014).
 //!
 //!   S_b = 2.4 Vol / Lpp^2 * Fnh^2 / sqrt(1 - Fnh^2)     [m]
 //!
@@ -44,7 +44,7 @@ mod tests {
     use super::super::tests::thesis_ship;
     use super::*;
 
-    /// formulas.md section 14.7, ICORELS column for the thesis ship.
+    /// README "Models and their sources", ICORELS column for the thesis ship.
     #[test]
     fn thesis_ship_14_7() {
         for (v, want) in [(2.0, 0.126), (4.0, 0.539), (6.0, 1.382)] {

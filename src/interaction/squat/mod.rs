@@ -1,4 +1,4 @@
-//! Squat: the sinkage and trim of a hull moving in shallow water (formulas.md section 10).
+//! Squat: the sinkage and trim of a hull moving in shallow water (README "Models and their sources").
 //!
 //! Every formula takes the same [`Input`] (SI units; the Barrass forms convert to knots inside)
 //! and gives a [`Squat`]: the mean sinkage and the dynamic trim, so the squat at the bow and at
@@ -100,15 +100,15 @@ impl Formula {
 
     pub fn source(self) -> &'static str {
         match self {
-            Formula::Barrass1979 => "Barrass (1979), PIANC form; formulas.md 10.1 (B1)",
-            Formula::BarrassDerrett => "Barrass & Derrett; formulas.md 10.1 (B2)",
-            Formula::Barrass2004 => "Barrass (2004); formulas.md 10.1 (B3)",
-            Formula::TuckHooft => "Tuck (1966), Hooft (1974); formulas.md 10.2",
-            Formula::Icorels => "ICORELS (1980); formulas.md 10.3",
-            Formula::Huuska => "Huuska (1976) / Guliev (1971); formulas.md 10.3",
-            Formula::Romisch => "Romisch (1989); formulas.md 10.3",
-            Formula::Eryuzlu => "Eryuzlu et al. (1994); formulas.md 10.3",
-            Formula::Yoshimura => "Yoshimura (1986); formulas.md 10.3",
+            Formula::Barrass1979 => "Barrass (1979), PIANC form",
+            Formula::BarrassDerrett => "Barrass & Derrett",
+            Formula::Barrass2004 => "Barrass (2004)",
+            Formula::TuckHooft => "Tuck (1966), Hooft (1974)",
+            Formula::Icorels => "ICORELS (1980)",
+            Formula::Huuska => "Huuska (1976) / Guliev (1971)",
+            Formula::Romisch => "Romisch (1989)",
+            Formula::Eryuzlu => "Eryuzlu et al. (1994)",
+            Formula::Yoshimura => "Yoshimura (1986)",
         }
     }
 
@@ -228,13 +228,13 @@ pub fn split_max(max_m: f64, bow_share: f64) -> Squat {
     }
 }
 
-/// Subcritical limit of the Fnh-based formulas (formulas.md 10.2: valid for Fnh < ~0.7). The
+/// Subcritical limit of the Fnh-based formulas (README "Models and their sources": valid for Fnh < ~0.7). The
 /// clamp policy evaluates them at most here.
 pub const FNH_SUBCRITICAL: f64 = 0.7;
 /// Cap on Fnh under the extrapolate policy: Fnh^2/sqrt(1 - Fnh^2) is infinite at 1.
 pub const FNH_CAP: f64 = 0.95;
 
-/// Tuck's speed term f = Fnh^2 / sqrt(1 - Fnh^2) for the policy (formulas.md 10.2).
+/// Tuck's speed term f = Fnh^2 / sqrt(1 - Fnh^2) for the policy (README "Models and their sources").
 pub fn tuck_f(input: &Input, policy: ValidityPolicy) -> f64 {
     let limit = match policy {
         ValidityPolicy::Clamp => FNH_SUBCRITICAL,
@@ -386,7 +386,7 @@ pub fn evaluate(formula: Formula, input: &Input, policy: ValidityPolicy) -> (Squ
 pub(crate) mod tests {
     use super::*;
 
-    /// The thesis ship (Table 2.1) at H/T = 1.2 in open water: formulas.md 14.7's test hull.
+    /// The thesis ship (Table 2.1) at H/T = 1.2 in open water: README "Models and their sources"'s test hull.
     pub fn thesis_ship(speed_m_s: f64) -> Input {
         Input {
             speed_m_s,

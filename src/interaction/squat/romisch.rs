@@ -1,4 +1,4 @@
-//! Romisch (1989) bow and stern squat from the critical speed, formulas.md section 10.3.
+//! Romisch (1989) bow and stern squat from the critical speed, README "Models and their sources".
 //!
 //!   S_b = C_V C_F K_dT T,   S_s = C_V K_dT T                               [m]
 //!   C_V  = 8 (V/Vcr)^2 [ (V/Vcr - 0.5)^4 + 0.0625 ],  C_F = (10 Cb B/Lpp)^2
@@ -57,7 +57,7 @@ mod tests {
     use super::super::tests::thesis_ship;
     use super::*;
 
-    /// formulas.md section 14.7: Romisch unrestricted, thesis ship.
+    /// README "Models and their sources": Romisch unrestricted, thesis ship.
     #[test]
     fn thesis_ship_14_7() {
         assert!((critical_speed(&thesis_ship(1.0)) - 7.27).abs() < 5e-3);

@@ -1,5 +1,5 @@
 //! Tuck (1966) / Tuck & Taylor (1970) slender-body squat with Hooft's (1974) coefficients,
-//! formulas.md section 10.2 (thesis eqs 3.5-3.6, corrected).
+//! README "Models and their sources" (thesis eqs 3.5-3.6, corrected).
 //!
 //!   Fnh = V / sqrt(g H),  f = Fnh^2 / sqrt(1 - Fnh^2)      (the seed prints 1 - sqrt(Fnh^2))
 //!   S_m   = Cz Vol / Lpp^2 f            [m]    mean sinkage, Cz = 1.46
@@ -8,7 +8,7 @@
 //!
 //! Erratum: the seed's theta has Vol/L^2, a length; the angle needs Vol/L^3 (both readings give
 //! the same S_max). The formula ignores blockage (unrestricted water); the static depth H is
-//! used, as the thesis does. Validity: subcritical, Fnh < 0.7 (formulas.md 10.2); under clamp
+//! used, as the thesis does. Validity: subcritical, Fnh < 0.7 (README "Models and their sources"); under clamp
 //! Fnh is held there, under extrapolate capped at [`super::FNH_CAP`].
 
 use super::{BoxRange, Input, Quantity, Squat, range, tuck_f};
@@ -34,7 +34,7 @@ mod tests {
     use super::super::tests::thesis_ship;
     use super::*;
 
-    /// formulas.md section 14.7, the Tuck/Hooft table for the thesis ship.
+    /// README "Models and their sources", the Tuck/Hooft table for the thesis ship.
     #[test]
     fn thesis_ship_14_7() {
         for (v, sm, theta_deg, smax) in [

@@ -1,4 +1,4 @@
-//! Yoshimura (1986) maximum squat, formulas.md section 10.3 (as quoted by PIANC 2014).
+//! Yoshimura (1986) maximum squat, README "Models and their sources" (as quoted by PIANC 2014).
 //!
 //!   S_max = [ (0.7 + 1.5 T/H)(Cb B/Lpp) + 15 (T/H)(Cb B/Lpp)^3 ] Ve^2 / g     [m]
 //!   Ve = V (unrestricted);  Ve = V / (1 - S) (restricted, canal)  [LOW on the Ve definition]
@@ -29,7 +29,7 @@ mod tests {
     use super::super::tests::thesis_ship;
     use super::*;
 
-    /// formulas.md section 14.7: Yoshimura unrestricted, thesis ship.
+    /// README "Models and their sources": Yoshimura unrestricted, thesis ship.
     #[test]
     fn thesis_ship_14_7() {
         for (v, want) in [(2.0, 0.138), (4.0, 0.553)] {

@@ -3,7 +3,7 @@
 //! Messages are Foxglove's built-in protobuf schemas (the foxglove crate's) and one derived
 //! schema, in an MCAP file framed with the `mcap` crate's record types ([`file`]): a sample's
 //! messages are encoded in parallel and laid out in the world's order, so the bytes are the
-//! same for any number of threads. Topics (design.md, "Replay"):
+//! same for any number of threads. Topics (README "Models and their sources"):
 //! - `/tf` (foxglove.FrameTransforms): world -> `vessel/<id>` for every vessel, each sample;
 //! - `/scene/vessels` (foxglove.SceneUpdate): each hull outline, coloured by its condition,
 //!   locked to its frame; sent when a vessel enters, changes condition or leaves;

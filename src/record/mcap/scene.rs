@@ -5,7 +5,7 @@
 //! The frame `world` is east-north-up (x east, y north, z up) about the fairway's local origin,
 //! so that a viewer looking down on it sees a chart. Each vessel's frame `vessel/<id>` is
 //! forward-left-up about its midship. The simulation's north-east-down earth frame and
-//! forward-starboard-down body frame (design.md, "Frames and units") are converted here and
+//! forward-starboard-down body frame (README "Models and their sources") are converted here and
 //! nowhere else: a point (north, east) is (east, north) in `world`, and a heading psi
 //! (clockwise from north) is a yaw of pi/2 - psi about z.
 

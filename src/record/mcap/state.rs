@@ -2,7 +2,7 @@
 //! schema the foxglove crate derives (`vesselstate.VesselState`).
 //!
 //! Units are named in the fields. Motions are in the simulation's body axes (x forward, y
-//! starboard, yaw clockwise: design.md, "Frames and units"). Forces and moments are in N and
+//! starboard, yaw clockwise: README "Models and their sources"). Forces and moments are in N and
 //! N m, by source, at the vessel's present state:
 //! - `hull_*`: the hull, with the shallow-water factors in force;
 //! - `propeller_x_n`: the propeller's thrust deduction form, surge only;

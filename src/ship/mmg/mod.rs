@@ -7,7 +7,7 @@
 //!   (m + mx) du/dt - (m + my) v r - xG m r^2     = X_H + X_R + X_P
 //!   (m + my) dv/dt + xG m dr/dt + (m + mx) u r   = Y_H + Y_R
 //!   (IzG + xG^2 m + Jz) dr/dt + xG m (dv/dt + u r) = N_H + N_R
-//! Bundled ship: `kvlcc2`, coefficients of formulas.md section 14.1.
+//! Bundled ship: `kvlcc2`, coefficients of README "Models and their sources".
 
 pub mod crossflow;
 pub mod hull;

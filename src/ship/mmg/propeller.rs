@@ -134,7 +134,7 @@ mod tests {
         assert!((ahead.x - want).abs() < 1e-6 * want);
         let astern = p.working(1025.0, &Motion::new(0.0, 0.0, 0.0, 320.0), -1.0);
         assert!(astern.outside && astern.x < 0.0);
-        // Bollard astern over ahead equals the fit's ratio -0.099/0.187 (formulas.md 14.8),
+        // Bollard astern over ahead equals the fit's ratio -0.099/0.187 (README "Models and their sources"),
         // without thrust deduction astern.
         let ratio = astern.x / (ahead.x / 0.78);
         assert!((ratio - -0.0990 / 0.1870).abs() < 2e-3, "{ratio}");

@@ -1,14 +1,14 @@
 //! Shallow-water factors on the hull derivatives: Kijima, Nakiri, Tsutsui & Matsunaga (1990),
 //! "Prediction method of ship manoeuvrability in deep and shallow waters", MARSIM & ICSM 90.
 //! The thesis calls them "Matsunaga (1993)", eqs 2.14-2.16; the canonical forms, with the
-//! errata to the seed, are formulas.md section 8.
+//! errata to the seed, are README "Models and their sources".
 //!
 //! Inputs: h = Teff/H (effective draught over depth, Teff = T + sinkage, eq 2.16), Cb, B, L.
 //! Output: one multiplicative factor per corrected derivative; every factor is 1 at h = 0.
 //!
 //! Choices where the sources leave them open (each named here and tested below):
 //! - `FYRRR_C1 = -0.156e5`: the thesis's first coefficient of fYrrr (the Maimun transcription has
-//!   -0.15e5; formulas.md section 15, open item 3).
+//!   -0.15e5; README "Models and their sources", open item 3).
 //! - fYvrr uses the thesis form f(-0.213 dbt + 1.8) (the Maimun "-2.13 Cb/B" is dimensionally
 //!   wrong).
 //! - fYr uses the corrected a3 = -38 bdt^2 + 197 bdt - 250; the seed's printed sign gives
@@ -17,7 +17,7 @@
 //! - The singular limit h -> 1: h is clamped to `H_OVER_T_BOX.lo`.. by the validity policy, and in
 //!   every case to at most `H_MAX` = 0.95 so that the power-type factors stay finite.
 //!
-//! Validity box (a project choice, formulas.md section 8 gives no table): H/T >= 1.2, the
+//! Validity box (a project choice, README "Models and their sources" gives no table): H/T >= 1.2, the
 //! shallowest condition of the thesis and of SIMMAN 2020; and Cb 0.70-0.85 for the polynomial
 //! (nonlinear) factors, whose roots cluster around the tanker hulls of the regression base. The
 //! Cb box is reported, not clamped: a hull's Cb is what it is.
@@ -28,7 +28,7 @@ use crate::validity::{Range, ValidityPolicy};
 pub const H_OVER_T_BOX: Range = Range::new("h_over_t", 1.2, f64::INFINITY);
 /// Block-coefficient box of the nonlinear polynomial factors.
 pub const CB_BOX: Range = Range::new("block_coefficient", 0.70, 0.85);
-/// Which factors are applied (formulas.md section 8 warns that the nonlinear polynomial factors
+/// Which factors are applied (README "Models and their sources" warns that the nonlinear polynomial factors
 /// take extreme values outside the tanker hulls of the regression base; `Linear` is its
 /// alternative).
 #[derive(
@@ -71,7 +71,7 @@ pub enum FactorSet {
 /// -2.7 at 10. Under `Clamp`, beyond H/T = 3 they taper linearly in h from their value at 3 to
 /// 1 in deep water (holding them at the H/T = 3 value would contradict the deep-water limit);
 /// under `Extrapolate` the cubics are evaluated where they are. Either way the use is counted.
-/// The table of formulas.md section 14.5 spans H/T 1.2-3.0.
+/// The table of README "Models and their sources" spans H/T 1.2-3.0.
 pub const NONLINEAR_H_OVER_T_MAX: f64 = 3.0;
 
 /// Largest 2 T / L of the fN'r regression, a narrows choice: its exponent 1.5 - 7.14 (2T/L) falls
@@ -100,7 +100,7 @@ pub struct Input {
     pub block_coefficient: f64,
 }
 
-/// One factor per corrected derivative (formulas.md section 8 table).
+/// One factor per corrected derivative (README "Models and their sources" table).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Factors {
     pub yv: f64,
@@ -173,7 +173,7 @@ pub struct Outside {
     pub draught_over_length: bool,
 }
 
-/// Power type, formulas.md section 8: f(n) = 1/(1-h)^n - h, written with ln(1-h) computed once.
+/// Power type, README "Models and their sources": f(n) = 1/(1-h)^n - h, written with ln(1-h) computed once.
 #[inline]
 fn power(ln1mh: f64, h: f64, n: f64) -> f64 {
     (-n * ln1mh).exp() - h
@@ -261,7 +261,7 @@ pub fn factors(input: &Input, policy: ValidityPolicy, set: FactorSet) -> (Factor
     (f, outside)
 }
 
-/// Every factor of formulas.md section 8 at h = T/H, with the shape groups of eq 2.16.
+/// Every factor of README "Models and their sources" at h = T/H, with the shape groups of eq 2.16.
 fn evaluate(h: f64, t: f64, b: f64, l: f64, cb: f64, ar_max: f64) -> Factors {
     let bdt = cb * b / t;
     let dbt = cb * t / b;
@@ -335,7 +335,7 @@ mod tests {
         (a - b).abs() <= rel * b.abs().max(1e-9)
     }
 
-    /// formulas.md section 14.5, thesis ship table (DERIVED check values, 3-4 digits).
+    /// README "Models and their sources", thesis ship table (DERIVED check values, 3-4 digits).
     #[test]
     fn thesis_ship_table_14_5() {
         #[rustfmt::skip]
@@ -359,7 +359,7 @@ mod tests {
         }
     }
 
-    /// formulas.md section 14.5, KVLCC2 table.
+    /// README "Models and their sources", KVLCC2 table.
     #[test]
     fn kvlcc2_table_14_5() {
         let f = |ht: f64| {
@@ -388,7 +388,7 @@ mod tests {
         assert!(close(g.nvrr, 3.613, 2e-3));
     }
 
-    /// formulas.md section 14.5: the real Mariner is outside the regression; fYr changes sign.
+    /// README "Models and their sources": the real Mariner is outside the regression; fYr changes sign.
     #[test]
     fn mariner_fyr_changes_sign() {
         let i = Input {
@@ -406,7 +406,7 @@ mod tests {
     }
 
     /// The seed's printed a3 (+38 bdt^2 - 197 bdt - 250) gives fYr = -283.5 at H/T = 1.2
-    /// (formulas.md section 14.5): our corrected form must not.
+    /// (README "Models and their sources"): our corrected form must not.
     #[test]
     fn seed_fyr_is_wrong() {
         let h: f64 = 1.0 / 1.2;

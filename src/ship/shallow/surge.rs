@@ -1,12 +1,12 @@
 //! Shallow-water factor on the surge resistance, thesis eqs 3.3-3.4 ("Roteveel [2013]",
-//! probably Rotteveel, E. (2013), MSc thesis, TU Delft). Canonical form: formulas.md section 9.
+//! probably Rotteveel, E. (2013), MSc thesis, TU Delft). Canonical form: README "Models and their sources".
 //!
 //!   C_WD  = (heff - T) / T                 under-keel clearance over draught
 //!   K_WD0 = 1 + 0.97 exp(-2.74 C_WD)
 //!   K_WD1 = 0.75 exp(-4.875 C_WD)
 //!   factor = 0.125 + 0.875 (K_WD0 + 0.4 (B/T) K_WD1)       -> 1 in deep water
 //!
-//! Choice: heff = H - sinkage and T is the static draught (formulas.md section 9, "heff = H - zmax").
+//! Choice: heff = H - sinkage and T is the static draught (README "Models and their sources", "heff = H - zmax").
 //! Validity: the source of the regression was not found (LOW). We declare the box C_WD >= 0.1
 //! (H/T >= 1.1, the shallowest of the squat formulas' boxes); under `Clamp` the factor is held
 //! at its value there. A grounded hull (C_WD <= 0) is the events stage's business, not this one.
@@ -42,7 +42,7 @@ pub fn resistance_factor(
 mod tests {
     use super::*;
 
-    /// formulas.md section 14.6 (B/T = 2.989).
+    /// README "Models and their sources" (B/T = 2.989).
     #[test]
     fn table_14_6() {
         let t = 8.7;

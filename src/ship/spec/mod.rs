@@ -134,7 +134,7 @@ pub enum VelocityForm {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum CoriolisForm {
-    /// Only the rigid-body terms on the left (formulas.md section 1, eq 2.1 with `+ m u r`
+    /// Only the rigid-body terms on the left (README "Models and their sources", eq 2.1 with `+ m u r`
     /// restored); the coefficients are hydrodynamic.
     RigidBodyOnLeft,
     /// The coefficients are total: they already contain the rigid-body Coriolis terms
@@ -153,7 +153,7 @@ pub enum TrimCorrection {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum AddedMassSpec {
-    /// Thesis eq 2.8 (multiplicative reading, formulas.md section 5). A struct variant, so
+    /// Thesis eq 2.8 (multiplicative reading, README "Models and their sources"). A struct variant, so
     /// that unknown keys beside `kind` are refused.
     ThesisEq28 {},
     /// Acceleration derivatives in the hull's prime system, with their usual (negative) signs.
@@ -169,7 +169,7 @@ pub enum AddedMassSpec {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum ResistanceSpec {
-    /// Thesis: X'uu = -C_TL m' (formulas.md section 3, note a); the design rpm is solved.
+    /// Thesis: X'uu = -C_TL m' (README "Models and their sources", note a); the design rpm is solved.
     CTl { c_tl: f64 },
     /// R = k u|u| with k solved so that the design speed at the design rpm is self-propelled.
     Calibrated {},

@@ -1,4 +1,4 @@
-//! Varyani et al. (2002) encounter (head-on passing), formulas.md section 12.1 (thesis eqs
+//! Varyani et al. (2002) encounter (head-on passing), README "Models and their sources" (thesis eqs
 //! 3.17-3.18, Tables 3.1-3.2). One formula for both ships (choice C2), each from its own side.
 //!
 //!   CY = -0.47 cos(0.86 pi xi') exp(-0.95 xi'^2) (1 - 0.18 xi') Pi
@@ -57,7 +57,7 @@ mod tests {
         speed_ratio: 1.0,
     };
 
-    /// formulas.md 14.10, encounter at standard conditions.
+    /// README "Models and their sources", encounter at standard conditions.
     #[test]
     fn standard_profile_14_10() {
         let xs = [-1.5, -1.0, -0.5, -0.25, 0.0, 0.25, 0.5, 1.0, 1.5];
@@ -74,7 +74,7 @@ mod tests {
         }
     }
 
-    /// formulas.md 14.10, the thesis case: H/T = 1.2, Sp/L = 1.0 read as 2 Sp/L = 2, H/T filter.
+    /// README "Models and their sources", the thesis case: H/T = 1.2, Sp/L = 1.0 read as 2 Sp/L = 2, H/T filter.
     #[test]
     fn thesis_case_14_10() {
         let c = Choices {

@@ -1,4 +1,4 @@
-//! Varyani's generic equations for ship-to-ship interaction in shallow water, formulas.md
+//! Varyani's generic equations for ship-to-ship interaction in shallow water, README "Models and their sources"
 //! section 12 (thesis eqs 3.12-3.22, tables 3.1-3.5).
 //!
 //!   xi' = 2 (xi_1 - xi_2) / (L1 + L2)                               stagger (eq 3.12)
@@ -10,8 +10,8 @@
 //!
 //! Sources: Varyani, McGregor, Krishnankutty et al. (2002), ISP 49(4); Varyani, Thavalingam &
 //! Krishnankutty (2004), J. Marine Sci. Technol. 19(1). Neither paper was available; this is
-//! the thesis's version with formulas.md's errata (LOW-MED confidence overall). Every ambiguity
-//! of formulas.md 12.3 is a named choice in [`Choices`]:
+//! the thesis's version with README "Models and their sources"'s errata (LOW-MED confidence overall). Every ambiguity
+//! of README "Models and their sources" is a named choice in [`Choices`]:
 //! - E1 [`VelocityFactor`]: the printed overtaking velocity factors are 0 (ship 2) at their own
 //!   standard and change sign at the thesis's ratio 1.6. Default `unit_at_standard`,
 //!   Fv = V1/V2 - 1 for both ships (1 at the standard ratio 2); `printed` keeps the thesis's.
@@ -102,7 +102,7 @@ pub enum OvertakingStagger {
     AsPrinted,
 }
 
-/// The named choices of formulas.md 12.3.
+/// The named choices of README "Models and their sources".
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Choices {
@@ -167,7 +167,7 @@ impl Ratios {
     }
 
     /// Which ratios are outside the box, and the ratios to evaluate with under the policy,
-    /// with the far-separation taper (formulas.md 12.3 validity; see the header).
+    /// with the far-separation taper (README "Models and their sources" validity; see the header).
     pub fn apply(&self, b: &RatioBox, policy: ValidityPolicy) -> ([bool; 4], Ratios, f64) {
         let a = self.as_array();
         let mut out = [false; 4];
@@ -311,7 +311,7 @@ mod tests {
         assert_eq!(multiplier(&std, 0.5, [-2.25, -1.25, -2.5]), 1.0);
     }
 
-    /// formulas.md 14.10, filter values A at xi' = -1, -0.5, 0, 0.5, 1.
+    /// README "Models and their sources", filter values A at xi' = -1, -0.5, 0, 0.5, 1.
     #[test]
     fn filter_values_14_10() {
         let cases = [

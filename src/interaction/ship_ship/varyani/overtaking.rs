@@ -1,4 +1,4 @@
-//! Varyani et al. (2004) overtaking, formulas.md section 12.2 (thesis eqs 3.19-3.22, Tables
+//! Varyani et al. (2004) overtaking, README "Models and their sources" (thesis eqs 3.19-3.22, Tables
 //! 3.3-3.5). Ship 1 overtakes (the faster), ship 2 is overtaken.
 //!
 //!   CY1 = -0.11 sin(-0.49 pi (xi' + 0.37)) exp(-0.95 xi'^2) (1 - 0.98 xi') P(-2.2, -1.3, -0.35) Fv1
@@ -10,7 +10,7 @@
 //! xi' = 2 (xi_1 - xi_2)/(L1 + L2) along the common heading: -1 bow of 1 at the stern of 2, 0
 //! midships level, +1 stern of 1 at the bow of 2. Ship 1's formulas take -xi' under the default
 //! C3 choice. Standard: H/T = 1.5, Sp/L = 0.5, L1/L2 = 1, V1/V2 = 2.0 (Table 3.3 labels it
-//! "V2/V1"; read as overtaking over overtaken, formulas.md E1). The printed sin(-x) are kept.
+//! "V2/V1"; read as overtaking over overtaken, README "Models and their sources"). The printed sin(-x) are kept.
 
 use super::{
     Choices, Coefficients, FilterRow, OvertakingStagger, RatioBox, Ratios, VelocityFactor,
@@ -87,7 +87,7 @@ mod tests {
         speed_ratio: 2.0,
     };
 
-    /// formulas.md 14.10, overtaking at standard conditions, velocity factor 1, one xi'.
+    /// README "Models and their sources", overtaking at standard conditions, velocity factor 1, one xi'.
     #[test]
     fn standard_profile_14_10() {
         let c = Choices {
@@ -109,7 +109,7 @@ mod tests {
         }
     }
 
-    /// formulas.md 14.10 and E1: the printed velocity factors, and the default's.
+    /// README "Models and their sources" and E1: the printed velocity factors, and the default's.
     #[test]
     fn velocity_factors_e1() {
         for (r, f1, f2) in [(1.6, 0.30, -0.20), (2.0, 0.50, 0.00), (3.0, 1.00, 0.50)] {
