@@ -221,7 +221,8 @@ impl RouteFollower {
         let pos = [v.state[0], v.state[1]];
         let mut los = p.los;
         let planned = self.turns[self.segment].filter(|_| self.turning.is_none());
-        let planned_bend = self.track.bend(self.segment).corner;
+        // A planned turn not yet begun, and how far its wheel-over is (turn_waits_for_alongside).
+        let mut coming = None;
         if let Some(t) = planned {
             // A bend the plan sails: its wheel-over, not the guidance's (turn.rs); nor does
             // the guidance move on to a short join the bend turns past.
@@ -230,9 +231,12 @@ impl RouteFollower {
             if bend.onto > self.segment + 1 {
                 los.acceptance_m = 0.0;
             }
-            if crate::fairway::dist(pos, bend.corner) <= t.wheel_over_m + t.lead_m {
+            let to_corner = crate::fairway::dist(pos, bend.corner);
+            if to_corner <= t.wheel_over_m + t.lead_m {
                 self.turning = Some(t.arc);
                 self.segment = bend.onto;
+            } else {
+                coming = Some((t, to_corner - t.wheel_over_m - t.lead_m));
             }
         }
         let g = los.guide(&self.track, self.segment, pos, offset_m, self.integral_m);
@@ -305,11 +309,10 @@ impl RouteFollower {
         } else {
             Behaviour::FollowingRoute
         };
-        if let (Some(t), Some(a)) = (planned.filter(|_| self.turning.is_none()), avoidance) {
-            let to_wheel_over = crate::fairway::dist(pos, planned_bend) - t.wheel_over_m - t.lead_m;
-            if turn_waits_for_alongside(&t, to_wheel_over, felt.alongside_m, &a, v.ship.lpp) {
-                u_d = u_d.min(a.give_way_speed * self.service_speed_m_s);
-            }
+        if let (Some((t, to_wheel_over)), Some(a)) = (coming, avoidance)
+            && turn_waits_for_alongside(&t, to_wheel_over, felt.alongside_m, &a, v.ship.lpp)
+        {
+            u_d = u_d.min(a.give_way_speed * self.service_speed_m_s);
         }
         let mut keeping = false;
         // The ship ahead in the lane, or, holding back behind a ship it may not pass that is
