@@ -599,6 +599,42 @@ to = [{{ node = "berth-1" }}]
     );
 }
 
+/// A ship that turns within `turn_radius_l` lengths has no planned turn (the line-of-sight
+/// guidance sails its bends), but its bends are checked all the same, against the arc the
+/// guidance wheels over for: the inland ship's shift from berth 2 to berth 3 through the
+/// 125 deg turn at the basin, where that arc starts 630 m up the 90 m berth arm, is
+/// refused as the feeder's is (sailed, it ran onto the arm's bank); its arrival from the sea
+/// into the same arm is not.
+#[test]
+fn a_bend_the_guidance_cannot_sail_is_refused_for_a_ship_without_a_planned_turn() {
+    let text = |from: &str| {
+        format!(
+            r#"{}
+[[traffic.fleet]]
+ship = "inland"
+speed_kn = 8.0
+[[traffic.arrivals]]
+at = "{from}"
+times_s = [0.0]
+to = [{{ node = "berth-3" }}]
+"#,
+            harbour_header(10.0, "")
+        )
+    };
+    let e = input_error(&text("berth-2"));
+    assert_eq!(e.field, "traffic.arrivals[0].to");
+    for want in [
+        "inland",
+        "125 deg bend",
+        "'berth-2' onto 'berth-3'",
+        "the arc its helmsman wheels over for (330 m radius",
+    ] {
+        assert!(e.problem.contains(want), "{want}: {}", e.problem);
+    }
+    let sea = harbour(&text("sea")).unwrap().prepare_traffic().unwrap();
+    assert!(sea.passage_notes.is_empty(), "{:?}", sea.passage_notes);
+}
+
 /// The general cargo ship alone, from the sea into the anchorage approach: its passage plan
 /// checks the 80 deg turn at the fork every 5 m along the arc, finds the sliver where the
 /// outer channel's sloped bank meets the approach's open side, and swings the turn clear of

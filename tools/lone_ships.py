@@ -86,7 +86,7 @@ to = [{{ node = "{to}" }}]
     )
     if run.returncode == 2 and "cannot be reached" in run.stderr:
         return None
-    if run.returncode == 2 and "does not fit its turning circle" in run.stderr:
+    if run.returncode == 2 and "even with the lane swung wide" in run.stderr:
         return {"status": "refused", "why": run.stderr.strip().splitlines()[0]}
     if run.returncode != 0:
         return {"status": f"error ({run.stderr.strip().splitlines()[-1]})"}

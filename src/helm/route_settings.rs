@@ -207,6 +207,27 @@ impl RouteParams {
             .collect()
     }
 
+    /// The turns a route's passage plan checks its bends against ([`super::passage`]), in
+    /// the order of [`Self::plans`]: those plans, or for a helmsman without one the arc its
+    /// line-of-sight guidance wheels over for (`turn_radius_l` L, no lag): a bend that arc
+    /// does not fit is swung wide for the guidance too, or reported. Without the check, a
+    /// ship that turns tighter than `turn_radius_l` L wheeled over in a 90 m berth approach
+    /// for a 125 deg bend onto the next one and ran onto the approach's bank.
+    pub fn passage_plans(&self) -> Vec<(TurnPlan, f64)> {
+        if self.turn.is_some() {
+            return self.plans();
+        }
+        let guidance = TurnPlan {
+            radius_m: self.los.turn_radius_m,
+            rudder: 0.0,
+            lag_s: 0.0,
+        };
+        (guidance.radius_m > 0.0)
+            .then_some((guidance, 0.0))
+            .into_iter()
+            .collect()
+    }
+
     /// The turn a bend is sailed with: the one its fit names ([`Self::plans`]), or the plan
     /// where none fits.
     pub fn plan_for(&self, fit: Option<usize>) -> Option<(TurnPlan, f64)> {
@@ -215,5 +236,35 @@ impl RouteParams {
             Some(1) => self.tight.or(plan),
             _ => plan,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Without a planned turn the passage plan checks the guidance's own arc, `turn_radius_l`
+    /// ship lengths with no lag; with one, the plan and the tight turn, in that order.
+    #[test]
+    fn the_passage_plan_checks_the_turns_the_helmsman_sails() {
+        let spec = RouteHelmSpec::default();
+        let p = RouteParams::new(&spec, 110.0, 11.4, 3.5);
+        let guidance = p.passage_plans();
+        assert_eq!(guidance.len(), 1);
+        assert!((guidance[0].0.radius_m - spec.turn_radius_l * 110.0).abs() < 1e-9);
+        assert_eq!(guidance[0].1, 0.0);
+        assert!(p.plans().is_empty());
+        let plan = TurnPlan {
+            radius_m: 500.0,
+            rudder: 0.44,
+            lag_s: 20.0,
+        };
+        let tight = TurnPlan {
+            radius_m: 420.0,
+            rudder: 0.52,
+            lag_s: 18.0,
+        };
+        let planned = p.with_turn_plan(plan, 5.0).with_tight_turn(tight, 5.0);
+        assert_eq!(planned.passage_plans(), vec![(plan, 100.0), (tight, 90.0)]);
     }
 }

@@ -194,7 +194,7 @@ pub fn planned_track(
     params: &RouteParams,
 ) -> ((Track, Vec<LegPart>), Vec<String>) {
     let f = &setup.fairway.fairway;
-    let plans = params.plans();
+    let plans = params.passage_plans();
     // The tightest turn tried, for the notes.
     let Some(&(tightest, _)) = plans.last() else {
         return (
@@ -211,6 +211,19 @@ pub fn planned_track(
         draught_m: ship.draught,
     };
     let p = passage::plan(&segs, f, &water, hull, &plans);
+    let turn = if params.turn.is_some() {
+        format!(
+            "its turning circle ({:.0} m radius at {:.0} deg of rudder)",
+            tightest.radius_m,
+            tightest.rudder.to_degrees()
+        )
+    } else {
+        format!(
+            "the arc its helmsman wheels over for ({:.0} m radius, `turn_radius_l` ship \
+             lengths)",
+            tightest.radius_m
+        )
+    };
     let notes = p
         .unfit
         .iter()
@@ -220,12 +233,10 @@ pub fn planned_track(
                 &f.legs[segs[u.segment + 1].leg].id,
             );
             format!(
-                "{}: the {:.0} deg bend from leg '{a}' onto '{b}' does not fit its turning \
-                 circle ({:.0} m radius at {:.0} deg of rudder) even with the lane swung wide",
+                "{}: the {:.0} deg bend from leg '{a}' onto '{b}' does not fit {turn} even \
+                 with the lane swung wide",
                 setup.fleet[k].name,
                 u.turn_deg.abs(),
-                tightest.radius_m,
-                tightest.rudder.to_degrees()
             )
         })
         .collect();
