@@ -92,6 +92,20 @@ fn pass_s(cpa: &super::threat::Cpa, length_m: f64) -> f64 {
     (cpa.range_m + 2.0 * length_m) / cpa.relative_speed_m_s.max(0.1)
 }
 
+/// How far an overtaking ship sails while it passes, m: at its present speed and closing
+/// speed ([`pass_s`]), or at its service speed where that passes in less water. A ship that
+/// held back behind a slower one, down to its speed, closes at nearly nothing; at that rate no
+/// straight is long enough, and it would follow for good where it may pass.
+fn pass_m(own: &Own, cpa: &super::threat::Cpa, length_m: f64) -> f64 {
+    let now = own.speed_m_s * pass_s(cpa, length_m);
+    let other_m_s = (own.speed_m_s - cpa.relative_speed_m_s).max(0.0);
+    let closing = own.service_m_s - other_m_s;
+    if closing <= 0.1 {
+        return now;
+    }
+    now.min(own.service_m_s * (cpa.range_m + 2.0 * length_m) / closing)
+}
+
 /// A helmsman's avoidance state, from step to step.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Avoider {
@@ -210,8 +224,7 @@ impl Avoider {
                     if !s.other_stopped
                         && room(Side::Port) - at >= abreast + a.threat.passing_distance_m
                         && (self.overtaking()
-                            || (own.speed_m_s * pass_s(&t.cpa, a.length_m)
-                                <= own.straight_ahead_m
+                            || (pass_m(own, &t.cpa, a.length_m) <= own.straight_ahead_m
                                 && own.alongside_m[0]
                                     >= abreast + a.threat.passing_distance_m)) =>
                 {

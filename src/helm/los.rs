@@ -49,6 +49,9 @@ pub struct Track {
     /// 0 the plan, 1 the tight turn; None unless the track is a planned route's:
     /// [`Track::with_fits`]).
     fits: Vec<Option<usize>>,
+    /// The heading gains of segment k where the bank's pull on its lane calls for its own
+    /// ([`super::nomoto::Gains::design_near_bank`]); None: the ship's ([`Track::with_gains`]).
+    gains: Vec<Option<super::nomoto::Gains>>,
     /// Where segment k starts along the track, m.
     start_m: Vec<f64>,
     /// The reaches with a meeting rule, in order along the track (none unless the track is
@@ -103,7 +106,20 @@ impl Track {
             spans: Vec::new(),
             room_m: vec![[f64::INFINITY; 2]; n],
             fits: vec![None; n],
+            gains: vec![None; n],
         }
+    }
+
+    /// The track with, for each segment, its own heading gains where it has them.
+    pub fn with_gains(mut self, gains: Vec<Option<super::nomoto::Gains>>) -> Track {
+        debug_assert_eq!(gains.len(), self.segments());
+        self.gains = gains;
+        self
+    }
+
+    /// Segment k's own heading gains, if it has them.
+    pub fn gains(&self, k: usize) -> Option<super::nomoto::Gains> {
+        self.gains[k]
     }
 
     /// The track with, for each segment, which of the ship's planned turns fits the bend

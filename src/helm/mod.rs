@@ -10,6 +10,7 @@
 //! ([`decision`]).
 
 pub mod avoidance_settings;
+pub mod bank_stiffness;
 pub mod check_helm;
 pub mod colreg;
 pub mod decision;

@@ -36,6 +36,23 @@
 //! steering gear's 2.3 deg/s, which Nomoto's model leaves out (a rate-limited rudder under a
 //! fast loop gives a limit cycle).
 //!
+//! **Near a bank.** The bank draws a ship moved y toward it further off (a drift a y) and turns
+//! its bow back toward the channel's middle as a rudder of -b y would
+//! ([`super::bank_stiffness`]). With the line-of-sight course -y / Delta, the heading keeper
+//! above and Nomoto's model, the offset obeys
+//!
+//!   (s - a)(T s^2 + (1 + K Kd) s + K Kp) + U K (Kp / Delta + b) = 0,
+//!
+//! a cubic s^3 + A s^2 + B s + C, stable when A, B, C > 0 and A B > C (Hurwitz). The bank's
+//! yaw moment adds to C, a stiffness with no damping, and its drift takes from A and B: in the
+//! Kiel Canal's 90 m section at 8 kn the ratio A B / C of the feeder, the general cargo ship
+//! and the thesis ship falls from the open-water design's 4.2 to 1.1-1.3 (b is 2-3 times the
+//! guidance's own Kp / Delta), and they swung about the lane with a growing amplitude onto a
+//! bank, while the inland vessel (3.6) and the ferry (2.7) kept their lane. On a lane where
+//! the bank pulls, the heading loop is made faster ([`Gains::design_near_bank`]) until A B / C
+//! is back to the open-water design's, or Kp reaches its cap: each segment of a route gets the
+//! gains of its own water, worked out once when the route is planned.
+//!
 //! **Speed.** K scales as U / L and T as L / U (Nomoto's non-dimensional K' and T' hold with
 //! speed), and omega_n as U, so Kp holds with speed and Kd goes as 1 / U: the helmsman
 //! scales the designed Kd by U_design / U ([`Gains::kd_at`]), with U no lower than half the
@@ -43,6 +60,7 @@
 
 use std::sync::Arc;
 
+use super::bank_stiffness::BankStiffness;
 use crate::manoeuvre::{Run, Setup, Sources};
 use crate::ship::{ModelOptions, Ship};
 
@@ -61,6 +79,9 @@ pub const BANDWIDTH_OVER_GUIDANCE: f64 = 3.0;
 pub const DAMPING: f64 = 0.7;
 /// Largest designed Kp, rad/rad.
 pub const MAX_KP: f64 = 10.0;
+/// Steps of the heading loop's bandwidth near a bank ([`Gains::design_near_bank`]), in units
+/// of the guidance's rate U / Delta.
+pub const BANDWIDTH_STEP: f64 = 0.25;
 /// Kd is scaled with speed down to this share of the design speed, no lower.
 pub const MIN_SPEED_SHARE: f64 = 0.5;
 
@@ -177,7 +198,12 @@ impl Gains {
     /// The gains placed on `model` at `speed_m_s` for a guidance lookahead of
     /// `lookahead_m` (module header).
     pub fn design(model: Nomoto, speed_m_s: f64, lookahead_m: f64) -> Gains {
-        let w = BANDWIDTH_OVER_GUIDANCE * speed_m_s / lookahead_m;
+        Self::design_at(model, speed_m_s, lookahead_m, BANDWIDTH_OVER_GUIDANCE)
+    }
+
+    /// [`Gains::design`] with the heading loop `bandwidth` times as fast as the guidance.
+    fn design_at(model: Nomoto, speed_m_s: f64, lookahead_m: f64, bandwidth: f64) -> Gains {
+        let w = bandwidth * speed_m_s / lookahead_m;
         let (k, t) = (model.k_per_s, model.t_s);
         let kp = (t * w * w / k).min(MAX_KP);
         // With Kp capped, omega_n is what the cap leaves: sqrt(K Kp / T).
@@ -189,12 +215,63 @@ impl Gains {
         }
     }
 
+    /// The gains placed on `model` at `speed_m_s` for a lookahead of `lookahead_m`, on a lane
+    /// where the bank's pull is `bank` (module header, near a bank): the heading loop made
+    /// faster, in steps of [`BANDWIDTH_STEP`], until the track loop's Hurwitz ratio with the
+    /// bank ([`track_loop_ratio`]) is back to the open-water design's, or Kp reaches its cap.
+    pub fn design_near_bank(
+        model: Nomoto,
+        speed_m_s: f64,
+        lookahead_m: f64,
+        bank: BankStiffness,
+    ) -> Gains {
+        let open = Self::design(model, speed_m_s, lookahead_m);
+        let target = track_loop_ratio(
+            model,
+            open,
+            speed_m_s,
+            lookahead_m,
+            BankStiffness::default(),
+        );
+        let mut bandwidth = BANDWIDTH_OVER_GUIDANCE;
+        let mut g = open;
+        while track_loop_ratio(model, g, speed_m_s, lookahead_m, bank) < target && g.kp < MAX_KP {
+            bandwidth += BANDWIDTH_STEP;
+            g = Self::design_at(model, speed_m_s, lookahead_m, bandwidth);
+        }
+        g
+    }
+
     /// The derivative gain at `speed_m_s`, s (module header: as 1 / U for designed gains).
     pub fn kd_at(&self, speed_m_s: f64) -> f64 {
         match self.design_speed_m_s {
             Some(u0) => self.kd_s * u0 / speed_m_s.max(MIN_SPEED_SHARE * u0),
             None => self.kd_s,
         }
+    }
+}
+
+/// The track loop's Hurwitz ratio A B / C (module header, near a bank): above 1 the loop is
+/// stable, and the larger it is the better damped; 0 where a coefficient is not positive
+/// (the offset diverges), for the heading keeper's `gains` on `model` at `speed_m_s`, a
+/// lookahead of `lookahead_m` and the bank's pull `bank`.
+pub fn track_loop_ratio(
+    model: Nomoto,
+    gains: Gains,
+    speed_m_s: f64,
+    lookahead_m: f64,
+    bank: BankStiffness,
+) -> f64 {
+    let (k, t, u) = (model.k_per_s, model.t_s, speed_m_s);
+    let (a, b) = (bank.drift_per_s, bank.rudder_per_m);
+    let c = 1.0 + k * gains.kd_s;
+    let a2 = (c - a * t) / t;
+    let a1 = (k * gains.kp - a * c) / t;
+    let a0 = (u * k * (gains.kp / lookahead_m + b) - a * k * gains.kp) / t;
+    if a2 > 0.0 && a1 > 0.0 && a0 > 0.0 {
+        a2 * a1 / a0
+    } else {
+        0.0
     }
 }
 

@@ -274,7 +274,9 @@ impl RouteFollower {
             drift = check.drift;
         }
         let course = g.course + self.move_course - drift;
-        let (kp, kd_s) = (p.gains.kp, p.gains.kd_at(speed_m_s));
+        // The segment's own gains near a bank (helm::nomoto), or the ship's.
+        let gains = self.track.gains(self.segment).unwrap_or(p.gains);
+        let (kp, kd_s) = (gains.kp, gains.kd_at(speed_m_s));
         let keeper = HeadingKeeper {
             heading: course,
             kp,

@@ -6,7 +6,7 @@ use serde::{Deserialize, Serialize};
 
 use super::colreg::{Avoidance, AvoidanceSpec};
 use super::los::Los;
-use super::nomoto::Gains;
+use super::nomoto::{Gains, Nomoto};
 use super::speed;
 use super::turn::TurnPlan;
 
@@ -139,6 +139,9 @@ pub struct RouteParams {
     pub los: Los,
     /// The heading keeper's gains: designed for the ship ([`super::nomoto`]) or fixed.
     pub gains: Gains,
+    /// The ship's steering the gains were designed on (None: fixed gains), for the gains of a
+    /// lane near a bank ([`super::nomoto::Gains::design_near_bank`]).
+    pub steering: Option<Nomoto>,
     /// Whether the helmsman holds the check helm ([`super::check_helm`]).
     pub check_helm: bool,
     pub speed_ti_s: f64,
@@ -169,6 +172,7 @@ impl RouteParams {
                 integral: spec.los_integral,
             },
             gains: Gains::fixed(spec.kp.unwrap_or(FIXED_KP), spec.kd_s.unwrap_or(FIXED_KD_S)),
+            steering: None,
             check_helm: spec.check_helm,
             speed_ti_s: spec.speed_ti_s,
             slow_down_m: spec.slow_down_l * lpp,

@@ -12,6 +12,7 @@ use super::track::route_track_planned;
 use super::transit::LegPart;
 use crate::error::InputError;
 use crate::fairway::route::{self, Route};
+use crate::helm::bank_stiffness;
 use crate::helm::los::Track;
 use crate::helm::nomoto::{Gains, Nomoto};
 use crate::helm::passage::{self, Hull, Passage};
@@ -52,8 +53,9 @@ pub fn route_params(setup: &Setup) -> Vec<Arc<RouteParams>> {
                     )
                 })
                 .flatten();
-            if let Some(g) = designed {
+            if let Some((model, g)) = designed {
                 params.gains = g;
+                params.steering = Some(model);
             }
             let plan = TurnPlan::widest(
                 &e.ship,
@@ -92,19 +94,47 @@ pub fn route_params(setup: &Setup) -> Vec<Arc<RouteParams>> {
 
 /// The heading keeper's gains designed for `ship` at `speed_m_s` ([`crate::helm::nomoto`]),
 /// on its steering at the depth of `depths_m` where it answers its rudder slowest (the
-/// smallest K / T: the largest gains); None where it is directionally unstable at each.
+/// smallest K / T: the largest gains), with that steering; None where it is directionally
+/// unstable at each.
 fn designed_gains(
     ship: &std::sync::Arc<crate::ship::Ship>,
     options: crate::ship::ModelOptions,
     depths_m: &[f64],
     speed_m_s: f64,
     lookahead_m: f64,
-) -> Option<Gains> {
+) -> Option<(Nomoto, Gains)> {
     depths_m
         .iter()
         .filter_map(|&d| Nomoto::identify(ship, options, d, speed_m_s))
         .min_by(|a, b| (a.k_per_s / a.t_s).total_cmp(&(b.k_per_s / b.t_s)))
-        .map(|m| Gains::design(m, speed_m_s, lookahead_m))
+        .map(|m| (m, Gains::design(m, speed_m_s, lookahead_m)))
+}
+
+/// Each segment's heading gains where the bank's pull on its lane calls for faster ones than
+/// the ship's open-water design (`helm::nomoto`, near a bank; `helm::bank_stiffness`, at the
+/// segment's middle); None on the others, and on every segment for fixed gains.
+fn gains_near_banks(
+    setup: &Setup,
+    k: usize,
+    params: &RouteParams,
+    track: &Track,
+    water: &Waterway,
+) -> Vec<Option<Gains>> {
+    let n = track.segments();
+    let (Some(model), Some(u)) = (params.steering, params.gains.design_speed_m_s) else {
+        return vec![None; n];
+    };
+    let ship = &setup.fleet[k].ship;
+    (0..n)
+        .map(|j| {
+            let (a, b) = (track.points[j], track.points[j + 1]);
+            let mid = [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])];
+            let psi = (b[1] - a[1]).atan2(b[0] - a[0]);
+            let bank = bank_stiffness::on_lane(ship, setup.options, water, mid, psi, u)?;
+            let g = Gains::design_near_bank(model, u, params.los.lookahead_m, bank);
+            (g != params.gains).then_some(g)
+        })
+        .collect()
 }
 
 /// A route by (from node, to node, fleet entry).
@@ -196,15 +226,19 @@ pub fn planned_track(
     let f = &setup.fairway.fairway;
     let plans = params.passage_plans();
     // The tightest turn tried, for the notes.
+    let water = Waterway::Fairway(setup.fairway.clone());
+    let with_gains = |(track, legs): (Track, Vec<LegPart>)| {
+        let gains = gains_near_banks(setup, k, params, &track, &water);
+        (track.with_gains(gains), legs)
+    };
     let Some(&(tightest, _)) = plans.last() else {
         return (
-            route_track_planned(f, route, &Passage::default()),
+            with_gains(route_track_planned(f, route, &Passage::default())),
             Vec::new(),
         );
     };
     let ship = &setup.fleet[k].ship;
     let segs = route.lane_segments(f);
-    let water = Waterway::Fairway(setup.fairway.clone());
     let hull = Hull {
         lpp_m: ship.lpp,
         beam_m: ship.beam,
@@ -240,5 +274,5 @@ pub fn planned_track(
             )
         })
         .collect();
-    (route_track_planned(f, route, &p), notes)
+    (with_gains(route_track_planned(f, route, &p)), notes)
 }

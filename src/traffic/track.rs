@@ -170,6 +170,7 @@ pub fn track_from(t: &Track, along_m: f64, turn_probe_m: f64) -> Track {
         return Track::new(t.points.clone(), t.speed_limit_m_s.clone(), turn_probe_m)
             .with_room((0..t.segments()).map(|k| t.room_m(k)).collect())
             .with_fits((0..t.segments()).map(|k| t.fits(k)).collect())
+            .with_gains((0..t.segments()).map(|k| t.gains(k)).collect())
             .with_spans(t.spans.clone());
     };
     let (a, b) = (t.points[k], t.points[k + 1]);
@@ -188,6 +189,7 @@ pub fn track_from(t: &Track, along_m: f64, turn_probe_m: f64) -> Track {
     Track::new(points, t.speed_limit_m_s[k..].to_vec(), turn_probe_m)
         .with_room((k..t.segments()).map(|j| t.room_m(j)).collect())
         .with_fits((k..t.segments()).map(|j| t.fits(j)).collect())
+        .with_gains((k..t.segments()).map(|j| t.gains(j)).collect())
         .with_spans(spans)
 }
 
