@@ -76,6 +76,19 @@ pub fn on_lane(
     psi: f64,
     speed_m_s: f64,
 ) -> Option<BankStiffness> {
+    on_lane_by(ship, options, water, p, psi, speed_m_s, STEP_M)
+}
+
+/// [`on_lane`] with central differences `step_m` either side.
+fn on_lane_by(
+    ship: &Arc<Ship>,
+    options: ModelOptions,
+    water: &Waterway,
+    p: [f64; 2],
+    psi: f64,
+    speed_m_s: f64,
+    step_m: f64,
+) -> Option<BankStiffness> {
     let local = water.sense(p[0], p[1], psi);
     if !local.navigable || !local.depth_m.is_finite() || local.depth_m <= ship.draught {
         return None;
@@ -85,14 +98,14 @@ pub fn on_lane(
     v.state[3] = speed_m_s;
     v.rps = v.self_propulsion_rps(speed_m_s)?;
     let s = straight_course_from(&v.ship, &v.coefficients, speed_m_s, v.rps, (0.0, 0.0))?;
-    // Starboard of the heading, STEP_M either side.
+    // Starboard of the heading, step_m either side.
     let across = |d: f64| [p[0] - d * psi.sin(), p[1] + d * psi.cos()];
     let (plus, minus) = (
-        bank_force(ship, water, across(STEP_M), psi, speed_m_s),
-        bank_force(ship, water, across(-STEP_M), psi, speed_m_s),
+        bank_force(ship, water, across(step_m), psi, speed_m_s),
+        bank_force(ship, water, across(-step_m), psi, speed_m_s),
     );
-    let dy = (plus[0] - minus[0]) / (2.0 * STEP_M);
-    let dn = (plus[1] - minus[1]) / (2.0 * STEP_M) / ship.lpp;
+    let dy = (plus[0] - minus[0]) / (2.0 * step_m);
+    let dn = (plus[1] - minus[1]) / (2.0 * step_m) / ship.lpp;
     let j = s.jacobian;
     let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
     if det == 0.0 || !det.is_finite() {
@@ -143,7 +156,8 @@ traffic = "one_way"
 
     /// On the centreline of a narrow canal the bank draws a ship off it (dv/dy > 0) and
     /// turns its bow back (d delta/dy > 0); both fall as the canal widens, vanish in open
-    /// water, and are the same sailing either way along the canal (the mirror image).
+    /// water, are the same sailing either way along the canal (the mirror image), and
+    /// converge with the differences' step.
     #[test]
     fn a_bank_near_draws_the_ship_and_turns_its_bow_away() {
         let ship = library::load("feeder").unwrap();
@@ -182,6 +196,14 @@ traffic = "one_way"
         let back = back.unwrap();
         assert!((back.drift_per_s - near.drift_per_s).abs() < 1e-3 * near.drift_per_s);
         assert!((back.rudder_per_m - near.rudder_per_m).abs() < 1e-3 * near.rudder_per_m);
+        // The derivatives hold with half the step (within 1 %), and off the centreline
+        // (15 m to starboard, nearer that bank) the pull is stronger.
+        let half = on_lane_by(&ship, o, &canal(90.0), [2500.0, 0.0], 0.0, u, 0.5 * STEP_M);
+        let half = half.unwrap();
+        assert!((half.drift_per_s - near.drift_per_s).abs() < 0.01 * near.drift_per_s);
+        assert!((half.rudder_per_m - near.rudder_per_m).abs() < 0.01 * near.rudder_per_m);
+        let off = on_lane(&ship, o, &canal(90.0), [2500.0, 15.0], 0.0, u).unwrap();
+        assert!(off.drift_per_s > near.drift_per_s, "{off:?} {near:?}");
         // Off the water: none.
         assert!(on_lane(&ship, o, &canal(90.0), [2500.0, 400.0], 0.0, u).is_none());
     }

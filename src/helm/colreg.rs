@@ -483,6 +483,35 @@ mod tests {
         assert!((near.offset_m - 34.0).abs() < 1e-9);
     }
 
+    /// A ship that held back behind a slower one down to its speed (closing at 0.1 m/s) judges
+    /// the pass at its service speed: at 10 m/s against the other's 4.9, (600 + 2 x 120) / 5.1
+    /// = 165 s and 1,650 m, which 1,700 m of straight holds and 1,600 m does not; at its
+    /// present rate it would take 8,400 s and 42 km. With no more speed in hand, it holds back.
+    #[test]
+    fn a_ship_held_back_to_the_others_speed_judges_the_pass_at_its_service_speed() {
+        let a = Avoidance::new(&AvoidanceSpec::default(), 120.0, 26.0, 8.7).unwrap();
+        let mut seen = head_on(10.0);
+        seen.threat.role = Role::Overtaking;
+        seen.threat.cpa.range_m = 600.0;
+        seen.threat.cpa.relative_speed_m_s = 0.1;
+        let mut open_water = water(500.0);
+        open_water.banks[0].as_mut().unwrap().distance_to_toe_m = 400.0;
+        let mut d = Vec::new();
+        let held = |straight_m: f64, service_m_s: f64| Own {
+            straight_ahead_m: straight_m,
+            service_m_s,
+            ..own(0.0)
+        };
+        let mut order = |o: Own| {
+            Avoider::default()
+                .orders(&a, Some(seen), &open_water, &o, 0.0, 1.0, &mut d)
+                .hold_back
+        };
+        assert_eq!(order(held(1700.0, 10.0)), None);
+        assert_eq!(order(held(1600.0, 10.0)), Some((600.0, 0.1)));
+        assert_eq!(order(held(1e4, 5.0)), Some((600.0, 0.1)));
+    }
+
     /// Coming up on a ship it may not pass (no room to port for the pass), the helmsman holds
     /// back behind it, in its lane or not: the orders carry the range and the closing speed
     /// for the keeping of distance. With the room, it passes and holds nothing back.
