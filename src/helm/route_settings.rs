@@ -221,15 +221,17 @@ impl RouteParams {
         if self.turn.is_some() {
             return self.plans();
         }
-        let guidance = TurnPlan {
+        self.guidance_turn().map(|g| (g, 0.0)).into_iter().collect()
+    }
+
+    /// The turn the line-of-sight guidance wheels over for: `turn_radius_l` L, no lag (None
+    /// with no turning radius).
+    pub fn guidance_turn(&self) -> Option<TurnPlan> {
+        (self.los.turn_radius_m > 0.0).then_some(TurnPlan {
             radius_m: self.los.turn_radius_m,
             rudder: 0.0,
             lag_s: 0.0,
-        };
-        (guidance.radius_m > 0.0)
-            .then_some((guidance, 0.0))
-            .into_iter()
-            .collect()
+        })
     }
 
     /// The turn a bend is sailed with: the one its fit names ([`Self::plans`]), or the plan

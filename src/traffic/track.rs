@@ -7,6 +7,7 @@ use crate::helm::los::Track;
 use crate::helm::passage::Passage;
 use crate::helm::reach::Span;
 use crate::helm::route::RouteFollower;
+use crate::helm::turn::Turning;
 use crate::units::kn_to_ms;
 
 use super::transit::LegPart;
@@ -126,13 +127,33 @@ pub fn near_segments(t: &Track, k: usize) -> std::ops::RangeInclusive<usize> {
 }
 
 /// How far `p` is off the path the route helmsman `r` sails about segment k, m: the nearer
-/// of its lane ([`off_lane_m`]) and the arc of each planned turn at the bends there (a ship
-/// cannot sail a lane's corner: the path it is steered along turns on its planned radius,
-/// [`crate::helm::turn`]). A bend sailed by line of sight has no arc.
+/// of its lane ([`off_lane_m`]) and the arc of each turn at the bends there (a ship cannot
+/// sail a lane's corner): the planned turn's, on the ship's own radius
+/// ([`crate::helm::turn`]), or for a bend sailed by line of sight the arc its guidance wheels
+/// over for, `turn_radius_l` ship lengths tangent to both lanes (the arc the passage plan
+/// checks such a bend against, `helm::passage`).
 pub fn off_path_m(r: &RouteFollower, k: usize, p: [f64; 2]) -> f64 {
-    near_segments(&r.track, k)
-        .filter_map(|j| r.turns[j]?.arc.off_arc_m(p))
-        .fold(off_lane_m(&r.track, k, p), f64::min)
+    let t = &r.track;
+    near_segments(t, k)
+        .filter_map(|j| match r.turns[j] {
+            Some(planned) => planned.arc.off_arc_m(p),
+            None => guidance_arc(r, j)?.off_arc_m(p),
+        })
+        .fold(off_lane_m(t, k, p), f64::min)
+}
+
+/// The arc the line-of-sight guidance of `r` wheels over for at the bend after segment `j`
+/// (module `helm::los`: R tan(turn / 2) before the corner, R = `turn_radius_l` L); None
+/// after the last segment or where the guidance has no turning radius.
+fn guidance_arc(r: &RouteFollower, j: usize) -> Option<Turning> {
+    let t = &r.track;
+    let bend = t.bend(j);
+    let plan = r.params.guidance_turn()?;
+    if bend.onto == j || bend.turn_rad == 0.0 {
+        return None;
+    }
+    let (from, to) = (t.direction_rad(j), t.direction_rad(bend.onto));
+    Some(Turning::new(bend.corner, from, to, plan))
 }
 
 /// The time to sail a track at `speed` held to each segment's limit, s.
@@ -212,6 +233,48 @@ mod tests {
         for side in [-1.0, 1.0] {
             let d = off_lane_m(&t, 2, [1000.0 + side * 30.0, 500.0]);
             assert!((d - 30.0).abs() < 1e-9, "{d}");
+        }
+    }
+
+    /// A bend sailed by line of sight (a 110 m ship turning within 3 L has no planned turn)
+    /// is measured to the arc its guidance wheels over for: north 2 km, then 90 deg to
+    /// starboard (or, mirrored, to port), R = 3 L = 330 m. The arc's middle is 97 m off both
+    /// lines and on the path; 20 m outside it, 20 m off; on the lines before and after the
+    /// arc, as off as off the lane.
+    #[test]
+    fn a_bend_sailed_by_line_of_sight_is_measured_to_the_guidance_arc() {
+        use crate::helm::route::RouteParams;
+        use crate::ship::{ModelOptions, Vessel, library};
+        use std::sync::Arc;
+        let ship = library::load("inland").unwrap();
+        let params = Arc::new(RouteParams::new(
+            &crate::helm::route::RouteHelmSpec::default(),
+            ship.lpp,
+            ship.beam,
+            ship.draught,
+        ));
+        let v = Vessel::new("v", ship.clone(), 10.0, ModelOptions::default());
+        for side in [1.0, -1.0] {
+            let track = Arc::new(Track::new(
+                vec![[0.0, 0.0], [2000.0, 0.0], [2000.0, side * 2000.0]],
+                vec![f64::INFINITY; 2],
+                0.0,
+            ));
+            let r = RouteFollower::new(track.clone(), params.clone(), &v, 4.0, 0.0);
+            assert!(r.turns.iter().all(|t| t.is_none()));
+            let radius = 3.0 * ship.lpp;
+            let h = std::f64::consts::FRAC_PI_4;
+            let centre = [2000.0 - radius, side * radius];
+            let at = |out: f64| {
+                let q = radius + out;
+                [centre[0] + q * h.sin(), centre[1] - side * q * h.cos()]
+            };
+            let mid = at(0.0);
+            assert!((off_lane_m(&track, 1, mid) - radius * (1.0 - h.cos())).abs() < 1e-6);
+            assert!(off_path_m(&r, 1, mid) < 1e-6, "{side}");
+            assert!((off_path_m(&r, 1, at(20.0)) - 20.0).abs() < 1e-6, "{side}");
+            let before = [1000.0, side * 15.0];
+            assert!((off_path_m(&r, 0, before) - 15.0).abs() < 1e-9);
         }
     }
 
