@@ -1,5 +1,5 @@
 //! The heading keeper's gains near a bank (README "Route helmsman", gains near a bank): the
-//! track loop's Hurwitz ratio against the roots of its cubic, the design's limits, and a lone
+//! track loop's Hurwitz ratio against the eigenvalues of its state matrix, the design's limits, and a
 //! feeder through the bundled Kiel Canal with and without them.
 
 use std::path::PathBuf;
@@ -11,21 +11,36 @@ use narrows::scenario::Scenario;
 use narrows::ship::{ModelOptions, library};
 use narrows::world::EventKind;
 
-/// The largest real part of the roots of s^3 + a2 s^2 + a1 s + a0 (the companion matrix's
-/// eigenvalues).
-fn largest_real_part(a2: f64, a1: f64, a0: f64) -> f64 {
-    let m = Matrix3::new(0.0, 1.0, 0.0, 0.0, 0.0, 1.0, -a0, -a1, -a2);
+/// The largest real part of the eigenvalues of the track loop's state matrix, written from
+/// its equations rather than from the cubic: the offset y, the heading error psi and the yaw
+/// rate r, with dy/dt = U psi + a y (the bank's drift), dpsi/dt = r, and Nomoto's
+/// T dr/dt + r = K (delta - b y) (the bank's yaw moment as a rudder), under the line-of-sight
+/// course -y / Delta and the PD keeper delta = Kp (-y / Delta - psi) - Kd r.
+fn largest_real_part(model: Nomoto, g: Gains, u: f64, delta_m: f64, bank: BankStiffness) -> f64 {
+    let (k, t) = (model.k_per_s, model.t_s);
+    let (a, b) = (bank.drift_per_s, bank.rudder_per_m);
+    let m = Matrix3::new(
+        a,
+        u,
+        0.0,
+        0.0,
+        0.0,
+        1.0,
+        k * (-g.kp / delta_m - b) / t,
+        -k * g.kp / t,
+        (-1.0 - k * g.kd_s) / t,
+    );
     m.complex_eigenvalues()
         .iter()
         .map(|z| z.re)
         .fold(f64::NEG_INFINITY, f64::max)
 }
 
-/// The ratio says what the roots say: above 1 (and positive coefficients) every root of the
-/// track loop's cubic is in the left half-plane, below it one is not; checked over a grid of
-/// gains and bank stiffnesses, both signs of the drift.
+/// The ratio says what the eigenvalues say: above 1 every one is in the left half-plane,
+/// below it one is not; checked over a grid of gains and bank stiffnesses, both signs of the
+/// drift.
 #[test]
-fn the_hurwitz_ratio_agrees_with_the_roots_of_the_track_loop() {
+fn the_hurwitz_ratio_agrees_with_the_eigenvalues_of_the_track_loop() {
     let model = Nomoto {
         k_per_s: 0.02,
         t_s: 30.0,
@@ -42,13 +57,7 @@ fn the_hurwitz_ratio_agrees_with_the_roots_of_the_track_loop() {
                         rudder_per_m,
                     };
                     let ratio = track_loop_ratio(model, g, u, delta, bank);
-                    let (k, t, a, b) = (model.k_per_s, model.t_s, drift_per_s, rudder_per_m);
-                    let c = 1.0 + k * kd_s;
-                    let re = largest_real_part(
-                        (c - a * t) / t,
-                        (k * kp - a * c) / t,
-                        (u * k * (kp / delta + b) - a * k * kp) / t,
-                    );
+                    let re = largest_real_part(model, g, u, delta, bank);
                     if (ratio - 1.0).abs() > 1e-3 {
                         assert_eq!(
                             ratio > 1.0,
