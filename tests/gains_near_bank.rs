@@ -1,6 +1,6 @@
 //! The heading keeper's gains near a bank (README "Route helmsman", gains near a bank): the
-//! track loop's Hurwitz ratio against the eigenvalues of its state matrix, the design's limits, and a
-//! feeder through the bundled Kiel Canal with and without them.
+//! track loop's Hurwitz ratio against the eigenvalues of its state matrix, the design's
+//! limits, and a lone feeder through the bundled Kiel Canal with and without them.
 
 use std::path::PathBuf;
 
