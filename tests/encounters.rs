@@ -231,6 +231,26 @@ fn crossing_with_avoidance_off_ends_in_contact() {
     let o = run("crossing.toml", no_avoidance);
     assert!(o.count(EventKind::HullContact) >= 1);
 }
+
+/// With the junction cleared one movement at a time (the default), the same crossing with
+/// collision avoidance off is kept apart by the clearance alone: the eastbound ship asked
+/// first (it entered 48.5 s before the other), so the northbound ship, whose path through
+/// the junction crosses its own, waits before the junction and goes on once it is clear.
+#[test]
+fn at_a_cleared_junction_the_ship_that_asked_second_waits_for_the_other() {
+    let cleared = |t: String| {
+        no_avoidance(t.replace("junction_clearance = false", "junction_clearance = true"))
+    };
+    let o = run("crossing.toml", cleared);
+    assert_eq!(o.count(EventKind::HullContact), 0);
+    assert!(o.min_separation_m > 200.0, "{}", o.min_separation_m);
+    // Told to wait, then to go on; the other ship decided nothing.
+    assert_eq!(
+        o.rules("thesis-1"),
+        vec!["junction clearance", "junction clearance"]
+    );
+    assert!(o.rules("thesis-0").is_empty(), "{:?}", o.rules("thesis-0"));
+}
 #[test]
 fn the_overtaker_holds_back_in_the_narrow_reach_and_passes_where_it_widens() {
     let o = run("overtaking.toml", |t| t);

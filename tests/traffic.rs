@@ -341,22 +341,32 @@ fn the_harbour_hour_of_thesis_ships_brings_every_vessel_in_that_has_the_time() {
     let t = &run.traffic;
     let mut due = 0;
     for r in &t.transits {
-        // Every arrival enters within the hour, but a departure may still be waiting for a
-        // gap in the channel (traffic::departure).
+        // An arrival that has not entered by the hour's end waits at its entry: a departure
+        // for a gap in the channel (traffic::departure), or any ship for its entry point to
+        // clear (the ships queued for the fork's clearance reach back to the sea buoy late
+        // in the hour; a ship bound for the anchorage comes in to the departures' entry).
         let Some(entered) = r.entered_s else {
-            let last = r.waits.last().map(|w| w.reason);
-            assert_eq!(
-                last,
-                Some(narrows::traffic::transit::WaitReason::Gap),
-                "{r:?}"
-            );
-            assert_eq!(r.from, "anchorage", "{r:?}");
+            use narrows::traffic::transit::WaitReason;
+            match r.waits.last().map(|w| w.reason) {
+                Some(WaitReason::Gap) => assert_eq!(r.from, "anchorage", "{r:?}"),
+                Some(WaitReason::EntryNotClear) => {}
+                other => panic!("{other:?}: {r:?}"),
+            }
             continue;
         };
         if entered + 1.2 * r.ideal_s <= t.setup.duration_s {
             due += 1;
             assert_eq!(r.status(), "arrived", "{r:?}");
-            let transit = r.arrived_s.unwrap() - entered;
+            // Under way: less the time it waited on its route for a junction's clearance
+            // or a reach.
+            let arrived = r.arrived_s.unwrap();
+            let waited: f64 = r
+                .waits
+                .iter()
+                .filter(|w| w.start_s >= entered)
+                .map(|w| w.end_s.unwrap_or(arrived) - w.start_s)
+                .sum();
+            let transit = arrived - entered - waited;
             assert!(transit < 1.2 * r.ideal_s, "{r:?}");
         }
         assert!(!r.stranded, "{r:?}");

@@ -140,6 +140,26 @@ impl Avoider {
         }
     }
 
+    /// The part this ship takes against `other` (world id) whose bearing sets `role` now:
+    /// once overtaking, it stays the overtaking ship, and the other the overtaken one, until
+    /// the part is over (COLREG rule 13(d): no later change of the bearing makes the
+    /// overtaking vessel a crossing one, or relieves it of keeping clear until it is finally
+    /// past and clear). Measured on the bundled harbour: an inland ship passing a slower one
+    /// whose heading swung 5-9 deg toward it found itself giving way under rule 15, slowed to
+    /// the give-way speed alongside, fell back onto the other's port quarter, and the other's
+    /// turn at the fork swung its stern into the overtaker's bow.
+    pub fn kept_role(&self, role: Role, other: usize) -> Role {
+        let crossing = matches!(role, Role::GiveWay | Role::StandOn | Role::None);
+        match self.current {
+            Some((kept @ (Role::Overtaking | Role::Overtaken), _, id))
+                if id == other && crossing =>
+            {
+                kept
+            }
+            _ => role,
+        }
+    }
+
     /// The part in force, if any.
     pub fn role(&self) -> Option<Role> {
         self.current.map(|c| c.0)
@@ -185,7 +205,8 @@ impl Avoider {
         let mut side_move = None;
         let mut hold_back = None;
         if let Some(s) = seen {
-            let t = s.threat;
+            let mut t = s.threat;
+            t.role = self.kept_role(t.role, s.other_id);
             let until = now_s + t.cpa.tcpa_s.max(0.0) + a.clear_s;
             if matches!(t.role, Role::HeadOn | Role::GiveWay)
                 || (t.role == Role::None && !self.overtaking())

@@ -15,7 +15,10 @@
 //! in that distance at [`STOP_DECELERATION_M_S2`], u <= sqrt(2 a d). A ship that is already in the reach
 //! when it is refused (it asked late) carries on: it cannot back out.
 
+use std::sync::Arc;
+
 use super::decision::{Decision, Part};
+use crate::fairway::point_segment;
 
 /// How far before the entry the waiting ship's bow stops, ship lengths (a choice: one
 /// length, room for the ship coming out to turn into its own lane past it).
@@ -45,6 +48,64 @@ pub struct Span {
     /// Two ships meet in it only if their beams add up to this or less, m (0: alternating,
     /// never: [`crate::fairway::Leg::meeting_limit_m`]).
     pub meet_beam_sum_m: f64,
+    /// A junction's clearance in place of a leg's meeting rule: `leg` and `forward` are then
+    /// the leg the track comes into the junction by.
+    pub junction: Option<Junction>,
+}
+
+/// A junction's clearance: where three or more legs meet, ships whose paths through it come
+/// within the passing distance of each other are cleared through it one movement at a time
+/// (a vessel traffic service's clearance at a junction; COLREG rule 9(d) for the ships that
+/// would cross the channel). Ships of one movement, and ships that come into it by the same
+/// leg the same way (one behind the other in one lane, the keeping of distance orders them),
+/// go through together, unless one of them has its lane swung wide past the middle of a leg
+/// for its turn there (measured on the harbour hour of thesis ships: an anchorage-bound ship
+/// swung out and back across the lane of a ship bound for the inner channel beside it).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Junction {
+    /// The node, and its id.
+    pub node: usize,
+    /// The legs the track comes in and goes out by.
+    pub movement: [usize; 2],
+    /// The track's lane through the zone (its points, the zone's ends included), m.
+    pub path: Arc<[[f64; 2]]>,
+    /// The lane is swung wide for the turn past the middle of a leg there: the ship needs
+    /// the water of both lanes, and goes through alone even among ships of its own lane.
+    pub swung: bool,
+}
+
+/// The passing distance two paths through a junction keep, beams of the wider ship (a
+/// choice: collision avoidance's default passing distance,
+/// [`super::avoidance_settings::AvoidanceSpec::passing_distance_b`]).
+pub const JUNCTION_PASSING_B: f64 = 3.0;
+
+/// Along a path, the points it is checked at for [`path_gap_m`] are at most this far apart, m
+/// (a choice: a tenth of the narrowest bundled leg).
+pub const PATH_STEP_M: f64 = 10.0;
+
+/// The least distance between two paths (polylines), m: from points every [`PATH_STEP_M`]
+/// along `a` to the segments of `b`, and back.
+pub fn path_gap_m(a: &[[f64; 2]], b: &[[f64; 2]]) -> f64 {
+    let one_way = |a: &[[f64; 2]], b: &[[f64; 2]]| {
+        let mut gap = f64::INFINITY;
+        for w in a.windows(2) {
+            let n = (crate::fairway::dist(w[0], w[1]) / PATH_STEP_M)
+                .ceil()
+                .max(1.0) as usize;
+            for i in 0..=n {
+                let f = i as f64 / n as f64;
+                let p = [
+                    w[0][0] + f * (w[1][0] - w[0][0]),
+                    w[0][1] + f * (w[1][1] - w[0][1]),
+                ];
+                for v in b.windows(2) {
+                    gap = gap.min(point_segment(p, v[0], v[1]));
+                }
+            }
+        }
+        gap
+    };
+    one_way(a, b).min(one_way(b, a))
 }
 
 /// Whether ships of beams `a` and `b` (m) may meet in a reach whose sum-of-beams limit is
@@ -59,9 +120,67 @@ impl Span {
         beams_meet(a, b, self.meet_beam_sum_m)
     }
 
+    /// What the world sorts claims by: the same key, the same reach or junction.
+    pub fn key(&self) -> (bool, usize) {
+        match &self.junction {
+            Some(j) => (true, j.node),
+            None => (false, self.leg),
+        }
+    }
+
+    /// Whether a ship of beam `beam` on this span is kept out of it by a ship of beam
+    /// `other_beam` that holds (or asked first for) `other`: in a reach, the other comes the
+    /// other way and their beams are too wide to meet; at a junction, their paths through it
+    /// come within half their beams and [`JUNCTION_PASSING_B`] of the wider one's beams of
+    /// each other, and they are neither of one movement nor in one lane coming into it
+    /// ([`Junction`]).
+    pub fn kept_out_by(&self, beam: f64, other: &Span, other_beam: f64) -> bool {
+        if self.key() != other.key() {
+            return false;
+        }
+        match (&self.junction, &other.junction) {
+            (Some(a), Some(b)) => {
+                // One lane in: the keeping of distance orders them, unless one is swung.
+                let one_lane = a.movement[0] == b.movement[0]
+                    && self.forward == other.forward
+                    && !a.swung
+                    && !b.swung;
+                a.movement != b.movement
+                    && !one_lane
+                    && path_gap_m(&a.path, &b.path)
+                        < 0.5 * (beam + other_beam) + JUNCTION_PASSING_B * beam.max(other_beam)
+            }
+            _ => {
+                self.forward != other.forward && !beams_meet(beam, other_beam, self.meet_beam_sum_m)
+            }
+        }
+    }
+
+    /// Where a ship waits for it: the junction, or the reach's end it comes in by.
+    pub fn wait_node(&self, f: &crate::fairway::Fairway) -> usize {
+        match &self.junction {
+            Some(j) => j.node,
+            None => {
+                let leg = &f.legs[self.leg];
+                if self.forward { leg.from } else { leg.to }
+            }
+        }
+    }
+
+    /// What it is, for the decisions: "leg <id>" or "junction <id>" (`leg_id` holds the
+    /// junction's node id).
+    pub fn name(&self) -> String {
+        match self.junction {
+            Some(_) => format!("junction {}", self.leg_id),
+            None => format!("leg {}", self.leg_id),
+        }
+    }
+
     /// The rule, for the decisions.
     pub fn rule(&self) -> &'static str {
-        if self.meet_beam_sum_m > 0.0 {
+        if self.junction.is_some() {
+            "junction clearance"
+        } else if self.meet_beam_sum_m > 0.0 {
             "meeting rule: sum of beams"
         } else {
             "meeting rule: alternating reach"
@@ -157,7 +276,7 @@ impl ReachKeeper {
                     part: Part::Proceeding,
                     rule: span.rule(),
                     counterpart: None,
-                    reason: format!("leg {} clear", span.leg_id),
+                    reason: format!("{} clear", span.name()),
                 });
             }
             return None;
@@ -174,8 +293,13 @@ impl ReachKeeper {
                 rule: span.rule(),
                 counterpart: c.holder,
                 reason: format!(
-                    "leg {} taken by a ship coming the other way; stopping {:.0} m before it",
-                    span.leg_id,
+                    "{} taken by a ship {}; stopping {:.0} m before it",
+                    span.name(),
+                    if span.junction.is_some() {
+                        "whose path through it crosses or nears this ship's"
+                    } else {
+                        "coming the other way"
+                    },
                     span.start_m - along_m
                 ),
             });

@@ -61,6 +61,14 @@ pub struct RouteHelmSpec {
     /// lane swung wide ([`super::passage`]).
     #[serde(default)]
     pub unfit_bends: UnfitBends,
+    /// Clear ships through a junction one movement at a time where their paths through it
+    /// come within the passing distance ([`super::reach::Junction`]); true by default.
+    #[serde(default = "yes")]
+    pub junction_clearance: bool,
+}
+
+fn yes() -> bool {
+    true
 }
 
 /// What a traffic run does with a route one of its ship types cannot turn through
@@ -128,6 +136,7 @@ impl Default for RouteHelmSpec {
             follow_time_s: default_follow_time(),
             avoidance: AvoidanceSpec::default(),
             unfit_bends: UnfitBends::default(),
+            junction_clearance: true,
         }
     }
 }
@@ -144,6 +153,8 @@ pub struct RouteParams {
     pub steering: Option<Nomoto>,
     /// Whether the helmsman holds the check helm ([`super::check_helm`]).
     pub check_helm: bool,
+    /// Whether junctions are cleared one movement at a time ([`super::reach::Junction`]).
+    pub junction_clearance: bool,
     pub speed_ti_s: f64,
     pub slow_down_m: f64,
     pub follow_gap_m: f64,
@@ -174,6 +185,7 @@ impl RouteParams {
             gains: Gains::fixed(spec.kp.unwrap_or(FIXED_KP), spec.kd_s.unwrap_or(FIXED_KD_S)),
             steering: None,
             check_helm: spec.check_helm,
+            junction_clearance: spec.junction_clearance,
             speed_ti_s: spec.speed_ti_s,
             slow_down_m: spec.slow_down_l * lpp,
             follow_gap_m: spec.follow_gap_l * lpp,

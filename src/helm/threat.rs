@@ -217,7 +217,9 @@ pub struct Seen {
     /// The other ship was overtaking by agreement at the last step (its helmsman's
     /// behaviour): the signal of rule 34(c)(i) heard.
     pub other_overtaking: bool,
-    /// The other ship is stopped (slower than [`STOPPED_M_S`]): waiting, or stranded.
+    /// The other ship is stopped (slower than [`STOPPED_M_S`]: waiting, or stranded), or is
+    /// told to wait for a reach or a junction and slowing to its stop (its helmsman's
+    /// behaviour: a ship that waits for a clearance is not passed, it is waited behind).
     pub other_stopped: bool,
 }
 

@@ -239,9 +239,7 @@ impl Observer {
         for h in &w.helms {
             let Some(r) = h.route() else { continue };
             if let Some(c) = r.reach.claim.filter(|c| c.waited) {
-                let span = &r.track.spans[c.span];
-                let leg = &f.legs[span.leg];
-                let node = if span.forward { leg.from } else { leg.to };
+                let node = r.track.spans[c.span].wait_node(f);
                 *waiting.entry(node).or_default() += 1;
             }
         }

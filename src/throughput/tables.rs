@@ -130,6 +130,7 @@ pub const TRANSIT_COLUMNS: &[(&str, Kind)] = &[
     ("wait_entry_s", F),
     ("wait_tide_s", F),
     ("wait_meeting_rule_s", F),
+    ("wait_junction_s", F),
     ("wait_gap_s", F),
     ("longest_wait_node", S),
     ("longest_wait_reason", S),
@@ -311,6 +312,7 @@ pub fn transits(study: &Study) -> Table {
             r.f("wait_entry_s", wait_of(&[W::Queue, W::EntryNotClear]));
             r.f("wait_tide_s", wait_of(&[W::Tide]));
             r.f("wait_meeting_rule_s", wait_of(&[W::MeetingRule]));
+            r.f("wait_junction_s", wait_of(&[W::Junction]));
             r.f("wait_gap_s", wait_of(&[W::Gap]));
             r.s("longest_wait_node", longest.map_or("", |w| w.node.as_str()));
             r.s(

@@ -8,6 +8,7 @@ use std::collections::BTreeMap;
 use std::sync::Arc;
 
 use super::Setup;
+use super::junction;
 use super::track::route_track_planned;
 use super::transit::LegPart;
 use crate::error::InputError;
@@ -229,7 +230,15 @@ pub fn planned_track(
     let water = Waterway::Fairway(setup.fairway.clone());
     let with_gains = |(track, legs): (Track, Vec<LegPart>)| {
         let gains = gains_near_banks(setup, k, params, &track, &water);
-        (track.with_gains(gains), legs)
+        let spans = if params.junction_clearance {
+            junction::merged(
+                &track.spans,
+                junction::junction_spans(f, &track, &legs, params),
+            )
+        } else {
+            track.spans.clone()
+        };
+        (track.with_gains(gains).with_spans(spans), legs)
     };
     let Some(&(tightest, _)) = plans.last() else {
         return (

@@ -30,6 +30,7 @@ pub mod broadcast;
 pub mod departure;
 pub mod helmsmen;
 pub mod incident;
+pub mod junction;
 mod leaving;
 pub mod track;
 pub mod transit;
@@ -485,8 +486,9 @@ impl Traffic {
     }
 
     /// Whether a vessel of `ship` entering at the start of `track` would enter a reach with a
-    /// meeting rule that a ship coming the other way, too wide to meet it, holds: it waits to
-    /// enter until that ship is out ([`crate::world::reaches`]).
+    /// meeting rule that a ship coming the other way, too wide to meet it, holds, or a
+    /// junction held by a ship whose path crosses its own: it waits to enter until that ship
+    /// is out ([`crate::world::reaches`]).
     fn reach_taken(&self, track: &Track, ship: &Ship) -> bool {
         let Some(s) = track.spans.first().filter(|s| s.start_m <= 0.5 * ship.lpp) else {
             return false;
@@ -496,10 +498,7 @@ impl Traffic {
             h.route()
                 .and_then(|r| r.reach.claim.map(|c| (&r.track.spans[c.span], c)))
                 .is_some_and(|(o, c)| {
-                    o.leg == s.leg
-                        && o.forward != s.forward
-                        && (c.granted || c.inside)
-                        && !s.may_meet(v.ship.beam, ship.beam)
+                    (c.granted || c.inside) && s.kept_out_by(ship.beam, o, v.ship.beam)
                 })
         })
     }
@@ -538,9 +537,12 @@ impl Traffic {
                 }
                 let reach = r.reach.claim.filter(|c| c.waited).map(|c| {
                     let span = &r.track.spans[c.span];
-                    let leg = &fw.legs[span.leg];
-                    let node = if span.forward { leg.from } else { leg.to };
-                    (WaitReason::MeetingRule, fw.nodes[node].id.as_str())
+                    let reason = if span.junction.is_some() {
+                        WaitReason::Junction
+                    } else {
+                        WaitReason::MeetingRule
+                    };
+                    (reason, fw.nodes[span.wait_node(fw)].id.as_str())
                 });
                 t.waiting(reach, w.time);
             }

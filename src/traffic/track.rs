@@ -99,6 +99,7 @@ pub fn route_track_planned(
                 start_m: start,
                 end_m: end,
                 meet_beam_sum_m,
+                junction: None,
             }),
         }
     }

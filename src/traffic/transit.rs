@@ -30,6 +30,9 @@ pub enum WaitReason {
     Tide,
     /// Before a reach with a meeting rule, taken by a ship coming the other way.
     MeetingRule,
+    /// Before a junction, cleared for a ship whose path through it crosses or nears its own
+    /// ([`crate::helm::reach::Junction`]).
+    Junction,
     /// Leaving a berth or an anchorage, for a gap in the traffic at the junction it joins
     /// ([`super::departure`]).
     Gap,
@@ -42,6 +45,7 @@ impl WaitReason {
             WaitReason::EntryNotClear => "entry_not_clear",
             WaitReason::Tide => "tide",
             WaitReason::MeetingRule => "meeting_rule",
+            WaitReason::Junction => "junction",
             WaitReason::Gap => "gap",
         }
     }

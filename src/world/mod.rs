@@ -145,6 +145,8 @@ pub struct World {
     cursor: Vec<u32>,
     /// The claims on reaches with a meeting rule (workspace of [`World::reaches`]).
     reach_claims: Vec<reaches::Entry>,
+    /// The reach stage's verdicts (world index, the ship waited for), before they are told.
+    reach_verdicts: Vec<(usize, Option<usize>)>,
     pub pair_counts: PairCounts,
     /// Time every stage into `stage_times` (off by default: reading the clock six times a step
     /// costs about as much as a small stage).
@@ -191,6 +193,7 @@ impl World {
             incidence_start: Vec::new(),
             cursor: Vec::new(),
             reach_claims: Vec::new(),
+            reach_verdicts: Vec::new(),
             pair_counts: PairCounts::default(),
             profile: false,
             stage_times: StageTimes::default(),

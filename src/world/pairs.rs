@@ -217,7 +217,12 @@ impl World {
                         other_id: ids[other],
                         other_overtaking: helms[other].behaviour()
                             == crate::helm::Behaviour::Overtaking,
-                        other_stopped: hulls[other].speed.abs() < threat::STOPPED_M_S,
+                        // Measured on the harbour hour of thesis ships: a ship slowing to wait
+                        // for the fork's clearance was passed by the one behind it, made
+                        // room to starboard as it got under way again, and ran onto the
+                        // inner channel's bank.
+                        other_stopped: hulls[other].speed.abs() < threat::STOPPED_M_S
+                            || helms[other].behaviour() == crate::helm::Behaviour::Waiting,
                     });
                 }
                 let Some(p) = o.pair else { continue };

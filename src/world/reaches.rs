@@ -6,83 +6,92 @@
 //! they asked (then by id): a ship is granted the reach if no ship holding it comes the other
 //! way with beams too wide to meet it, and no ship that asked before it and still waits
 //! would be in its way (so that ships sailing one way do not keep the reach from a ship
-//! waiting at its other end: the reach alternates). A ship refused is told whom it waits
+//! waiting at its other end: the reach alternates). A junction's clearance is granted the
+//! same way, a ship being in another's way where their paths through it near each other
+//! ([`crate::helm::reach::Span::kept_out_by`]). A ship refused is told whom it waits
 //! for. Only the ships with a claim are visited, so a fairway without meeting rules costs a
 //! pass over the helmsmen.
 
 use super::World;
-use crate::helm::reach::beams_meet;
 
 /// One claim, as the stage sorts it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Entry {
-    leg: usize,
+    /// The reach's leg or the junction's node ([`crate::helm::reach::Span::key`]).
+    key: (bool, usize),
     /// Holders first.
     holds: bool,
     request_s: f64,
     id: usize,
-    /// World index.
+    /// World index, and the span's index in its track.
     index: usize,
-    forward: bool,
-    beam: f64,
-    meet_beam_sum_m: f64,
+    span: usize,
 }
 
 impl World {
-    /// The meeting rules: each claim on a reach granted or refused.
+    /// The meeting rules and the junctions' clearances: each claim granted or refused.
     pub fn reaches(&mut self) {
         let entries = &mut self.reach_claims;
         entries.clear();
         for (k, h) in self.helms.iter().enumerate() {
             let Some(r) = h.route() else { continue };
             let Some(c) = r.reach.claim else { continue };
-            let span = &r.track.spans[c.span];
             entries.push(Entry {
-                leg: span.leg,
+                key: r.track.spans[c.span].key(),
                 holds: c.granted || c.inside,
                 request_s: c.request_s,
                 id: self.ids[k],
                 index: k,
-                forward: span.forward,
-                beam: self.vessels[k].ship.beam,
-                meet_beam_sum_m: span.meet_beam_sum_m,
+                span: c.span,
             });
         }
         if entries.is_empty() {
             return;
         }
         entries.sort_by(|a, b| {
-            (a.leg, !a.holds)
-                .cmp(&(b.leg, !b.holds))
+            (a.key, !a.holds)
+                .cmp(&(b.key, !b.holds))
                 .then(a.request_s.total_cmp(&b.request_s))
                 .then(a.id.cmp(&b.id))
         });
+        let span_of = |e: &Entry| {
+            let r = self.helms[e.index]
+                .route()
+                .expect("a claim is a route helmsman's");
+            (&r.track.spans[e.span], self.vessels[e.index].ship.beam)
+        };
         let mut start = 0;
         while start < entries.len() {
-            let leg = entries[start].leg;
-            let end = start + entries[start..].iter().take_while(|e| e.leg == leg).count();
+            let key = entries[start].key;
+            let end = start + entries[start..].iter().take_while(|e| e.key == key).count();
             for k in start..end {
                 let e = entries[k];
                 // In its way: a ship before it in the order (a holder, or one that asked
-                // earlier) coming the other way, too wide to meet.
+                // earlier) coming the other way too wide to meet, or whose path through the
+                // junction nears its own.
                 let blocker = if e.holds {
                     None
                 } else {
+                    let (span, beam) = span_of(&e);
                     entries[start..k]
                         .iter()
                         .find(|o| {
-                            o.forward != e.forward && !beams_meet(o.beam, e.beam, e.meet_beam_sum_m)
+                            let (other, other_beam) = span_of(o);
+                            span.kept_out_by(beam, other, other_beam)
                         })
                         .map(|o| o.id)
                 };
-                let r = self.helms[e.index]
-                    .route_mut()
-                    .expect("a claim is a route helmsman's");
-                let c = r.reach.claim.as_mut().expect("a claim");
-                c.granted = blocker.is_none();
-                c.holder = blocker;
+                self.reach_verdicts.push((e.index, blocker));
             }
             start = end;
+        }
+        for (index, blocker) in self.reach_verdicts.drain(..) {
+            let r = self.helms[index]
+                .route_mut()
+                .expect("a claim is a route helmsman's");
+            let c = r.reach.claim.as_mut().expect("a claim");
+            c.granted = blocker.is_none();
+            c.holder = blocker;
         }
     }
 }
