@@ -343,13 +343,14 @@ fn the_harbour_hour_of_thesis_ships_brings_every_vessel_in_that_has_the_time() {
     for r in &t.transits {
         // An arrival that has not entered by the hour's end waits at its entry: a departure
         // for a gap in the channel (traffic::departure), or any ship for its entry point to
-        // clear (the ships queued for the fork's clearance reach back to the sea buoy late
-        // in the hour; a ship bound for the anchorage comes in to the departures' entry).
+        // clear or behind one that waits so (the ships queued for the fork's clearance reach
+        // back to the sea buoy late in the hour; a ship bound for the anchorage comes in to
+        // the departures' entry).
         let Some(entered) = r.entered_s else {
             use narrows::traffic::transit::WaitReason;
             match r.waits.last().map(|w| w.reason) {
                 Some(WaitReason::Gap) => assert_eq!(r.from, "anchorage", "{r:?}"),
-                Some(WaitReason::EntryNotClear) => {}
+                Some(WaitReason::EntryNotClear | WaitReason::Queue) => {}
                 other => panic!("{other:?}: {r:?}"),
             }
             continue;

@@ -84,6 +84,12 @@ pub struct Own {
     /// or not asked, as it is only of a ship overtaking): it passes only where the whole pass
     /// fits in it.
     pub straight_ahead_m: f64,
+    /// Told to wait for a reach or a junction it asked for: it neither starts a pass nor goes
+    /// on with one (it will stop, and the ship it would pass with it). Measured on the
+    /// harbour hour of thesis ships: a ship told to wait for the fork's clearance, its speed
+    /// falling, judged a pass at that speed to fit and pulled out to pass the ship ahead in a
+    /// queue of five waiting for the fork; the next ship ran into it.
+    pub waiting: bool,
 }
 
 /// How long a ship overtaking at `cpa` takes to pass, s: to come up the range and two of its
@@ -157,6 +163,17 @@ impl Avoider {
                 kept
             }
             _ => role,
+        }
+    }
+
+    /// Give up a pass under way (the ship is told to wait for a reach or a junction: it will
+    /// stop, and the ship it passes with it): the move to port is given back from now on, as
+    /// a finished pass is, not toward a ship still alongside ([`Self::orders`]). Measured on
+    /// the bundled harbour: two ships passing others in the queue before the fork, told to
+    /// wait there, stopped out in the other lane; the second ran into the first.
+    pub fn give_up_pass(&mut self, now_s: f64) {
+        if self.overtaking() {
+            self.hold_until_s = self.hold_until_s.min(now_s);
         }
     }
 
@@ -243,6 +260,7 @@ impl Avoider {
                 // held until it is passed (about as long again as it takes to come up).
                 Role::Overtaking
                     if !s.other_stopped
+                        && !own.waiting
                         && room(Side::Port) - at >= abreast + a.threat.passing_distance_m
                         && (self.overtaking()
                             || (pass_m(own, &t.cpa, a.length_m) <= own.straight_ahead_m
@@ -377,6 +395,7 @@ mod tests {
     fn own(cross_track_m: f64) -> Own {
         Own {
             straight_ahead_m: f64::INFINITY,
+            waiting: false,
             beam_m: 26.0,
             cross_track_m,
             speed_m_s: 5.0,
@@ -520,6 +539,7 @@ mod tests {
         let mut d = Vec::new();
         let held = |straight_m: f64, service_m_s: f64| Own {
             straight_ahead_m: straight_m,
+            waiting: false,
             service_m_s,
             ..own(0.0)
         };
@@ -560,6 +580,7 @@ mod tests {
         // takes (600 + 2 x 120) / 3 = 280 s, 1,400 m at 5 m/s.
         let bend = |m: f64| Own {
             straight_ahead_m: m,
+            waiting: false,
             ..own(0.0)
         };
         let o =

@@ -149,8 +149,7 @@ impl RouteFollower {
     /// to port and nothing to stop for, m: to the first bend of [`super::turn::MIN_TURN_DEG`]
     /// or more, the first segment narrower to port than the one it is on (the lane's short
     /// joins at a node are not bends), or where it must stop short of a broadcast obstacle (a
-    /// ship waiting behind the same obstacle is not worth passing); none while it waits for a
-    /// reach or a junction it has asked for.
+    /// ship waiting behind the same obstacle is not worth passing).
     pub fn straight_ahead_m(&self, lpp_m: f64) -> f64 {
         let t = &*self.track;
         let k = self.segment;
@@ -166,14 +165,6 @@ impl RouteFollower {
                 end = t.segment_start_m(j) + t.segment_length_m(j);
                 break;
             }
-        }
-        // Nothing, while it waits for a reach or a junction it has asked for and not been
-        // cleared for: it will stop before it, and the ship it would pass with it. Measured on
-        // the harbour hour of thesis ships: a ship told to wait for the fork's clearance, its
-        // speed falling, judged a pass at that speed to fit and pulled out to pass the ship
-        // ahead, in a queue of five waiting for the fork; the next ship ran into it.
-        if self.reach.claim.is_some_and(|c| !c.granted && !c.inside) {
-            return 0.0;
         }
         let stop = self
             .obstacles
@@ -205,12 +196,15 @@ impl RouteFollower {
         let p = &*self.params;
         let avoidance = p.avoidance.filter(|_| self.avoiding);
         let speed_m_s = v.state[3].hypot(v.state[4]);
+        // Told to wait for a reach or a junction it asked for: no pass (colreg::Own::waiting).
+        let waiting = self.reach.claim.is_some_and(|c| !c.granted && !c.inside);
         let own = Own {
             beam_m: v.ship.beam,
             cross_track_m: self.cross_track_m,
             speed_m_s,
             service_m_s: self.service_speed_m_s,
             alongside_m: felt.alongside_m,
+            waiting,
             // Only an overtaking ship asks how far its lane runs straight.
             straight_ahead_m: match felt.threat {
                 Some(s)
@@ -221,6 +215,9 @@ impl RouteFollower {
                 _ => f64::INFINITY,
             },
         };
+        if waiting {
+            self.avoider.give_up_pass(v.time);
+        }
         let avoid = avoidance.map(|a| {
             self.avoider.orders(
                 &a,
