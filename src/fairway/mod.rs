@@ -150,6 +150,21 @@ pub fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
 }
 
+/// Points along a polyline at most `step_m` apart: each segment from its start to its end in
+/// equal steps (the ends of the segments between two come twice).
+pub fn along_polyline(poly: &[[f64; 2]], step_m: f64) -> impl Iterator<Item = [f64; 2]> + '_ {
+    poly.windows(2).flat_map(move |w| {
+        let n = (dist(w[0], w[1]) / step_m).ceil().max(1.0) as usize;
+        (0..=n).map(move |k| {
+            let t = k as f64 / n as f64;
+            [
+                w[0][0] + t * (w[1][0] - w[0][0]),
+                w[0][1] + t * (w[1][1] - w[0][1]),
+            ]
+        })
+    })
+}
+
 /// Distance from a point to a segment, m.
 pub fn point_segment(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
     dist(p, bank::closest_on_segment(p, a, b))

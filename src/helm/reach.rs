@@ -18,7 +18,7 @@
 use std::sync::Arc;
 
 use super::decision::{Decision, Part};
-use crate::fairway::point_segment;
+use crate::fairway::{along_polyline, point_segment};
 
 /// How far before the entry the waiting ship's bow stops, ship lengths (a choice: one
 /// length, room for the ship coming out to turn into its own lane past it).
@@ -87,23 +87,9 @@ pub const PATH_STEP_M: f64 = 10.0;
 /// along `a` to the segments of `b`, and back.
 pub fn path_gap_m(a: &[[f64; 2]], b: &[[f64; 2]]) -> f64 {
     let one_way = |a: &[[f64; 2]], b: &[[f64; 2]]| {
-        let mut gap = f64::INFINITY;
-        for w in a.windows(2) {
-            let n = (crate::fairway::dist(w[0], w[1]) / PATH_STEP_M)
-                .ceil()
-                .max(1.0) as usize;
-            for i in 0..=n {
-                let f = i as f64 / n as f64;
-                let p = [
-                    w[0][0] + f * (w[1][0] - w[0][0]),
-                    w[0][1] + f * (w[1][1] - w[0][1]),
-                ];
-                for v in b.windows(2) {
-                    gap = gap.min(point_segment(p, v[0], v[1]));
-                }
-            }
-        }
-        gap
+        along_polyline(a, PATH_STEP_M)
+            .flat_map(|p| b.windows(2).map(move |v| point_segment(p, v[0], v[1])))
+            .fold(f64::INFINITY, f64::min)
     };
     one_way(a, b).min(one_way(b, a))
 }

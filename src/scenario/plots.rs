@@ -180,23 +180,13 @@ fn trajectory(name: &str, runs: &[VesselRun]) -> Figure {
         for b in &w.geometry.banks {
             let poly = b.polyline();
             let mut run: Vec<(f64, f64)> = Vec::new();
-            for seg in poly.windows(2) {
-                let n = (crate::fairway::dist(seg[0], seg[1]) / 10.0)
-                    .ceil()
-                    .max(1.0) as usize;
-                for k in 0..=n {
-                    let t = k as f64 / n as f64;
-                    let q = [
-                        seg[0][0] + t * (seg[1][0] - seg[0][0]),
-                        seg[0][1] + t * (seg[1][1] - seg[0][1]),
-                    ];
-                    if inside(q[1], q[0]) {
-                        run.push((q[1], q[0]));
-                    } else if !run.is_empty() {
-                        let mut l = Line::new("", std::mem::take(&mut run));
-                        l.black = true;
-                        ls.push(l);
-                    }
+            for q in crate::fairway::along_polyline(&poly, 10.0) {
+                if inside(q[1], q[0]) {
+                    run.push((q[1], q[0]));
+                } else if !run.is_empty() {
+                    let mut l = Line::new("", std::mem::take(&mut run));
+                    l.black = true;
+                    ls.push(l);
                 }
             }
             if run.len() > 1 {
