@@ -57,13 +57,21 @@ pub struct Stranded {
     pub stranded: bool,
 }
 
-/// The stranded and the stopped vessels of `world`, with their indices.
+/// The stranded and the stopped vessels of `world`, with their indices; a ship told to wait
+/// for a reach or a junction is counted stopped already as it slows to its stop (the ships
+/// behind it are told where it will wait: measured on the bundled harbour, a ship giving up
+/// its pass in the queue before the fork came back into its lane onto the stern of the ship
+/// ahead, slowing to wait there, that it had not counted as ahead).
 pub fn stranded(world: &World) -> Vec<(usize, Stranded)> {
     world
         .vessels
         .iter()
         .enumerate()
-        .filter(|&(i, v)| world.stranded[i] || v.state[3].hypot(v.state[4]) < STOPPED_M_S)
+        .filter(|&(i, v)| {
+            world.stranded[i]
+                || v.state[3].hypot(v.state[4]) < STOPPED_M_S
+                || world.helms[i].behaviour() == crate::helm::Behaviour::Waiting
+        })
         .map(|(i, v)| {
             (
                 i,
