@@ -153,12 +153,14 @@ impl Avoider {
     /// past and clear). Measured on the bundled harbour: an inland ship passing a slower one
     /// whose heading swung 5-9 deg toward it found itself giving way under rule 15, slowed to
     /// the give-way speed alongside, fell back onto the other's port quarter, and the other's
-    /// turn at the fork swung its stern into the overtaker's bow.
+    /// turn at the fork swung its stern into the overtaker's bow. Nor does the bearing swap
+    /// the parts as the overtaking ship draws level: a ferry passing an inland ship came
+    /// abeam of it, the inland ship's sectors made it the overtaking one, and it pulled out to
+    /// port to pass into the ferry.
     pub fn kept_role(&self, role: Role, other: usize) -> Role {
-        let crossing = matches!(role, Role::GiveWay | Role::StandOn | Role::None);
         match self.current {
             Some((kept @ (Role::Overtaking | Role::Overtaken), _, id))
-                if id == other && crossing =>
+                if id == other && role != Role::HeadOn =>
             {
                 kept
             }
@@ -632,5 +634,67 @@ mod tests {
         assert_eq!(o.offset_m, 0.0);
         let o = passing.orders(&a, Some(stopped), &open_water, &own(0.0), 2.0, 1.0, &mut d);
         assert_eq!(o.hold_back, Some((600.0, 3.0)));
+    }
+
+    /// Rule 13(d): once overtaking (or being overtaken) against a ship, a later bearing that
+    /// makes it a crossing, a close pass or the other part of the overtaking keeps the part
+    /// until it is over; a head-on meeting, and another ship, are taken as they come.
+    #[test]
+    fn an_overtaking_ship_stays_the_overtaking_ship_until_it_is_past() {
+        for kept in [Role::Overtaking, Role::Overtaken] {
+            let a = Avoider {
+                current: Some((kept, "rule 13", 7)),
+                ..Avoider::default()
+            };
+            for r in [
+                Role::GiveWay,
+                Role::StandOn,
+                Role::None,
+                Role::Overtaking,
+                Role::Overtaken,
+            ] {
+                assert_eq!(a.kept_role(r, 7), kept, "{r:?}");
+                assert_eq!(a.kept_role(r, 8), r, "{r:?}");
+            }
+            assert_eq!(a.kept_role(Role::HeadOn, 7), Role::HeadOn);
+        }
+        assert_eq!(
+            Avoider::default().kept_role(Role::GiveWay, 7),
+            Role::GiveWay
+        );
+    }
+
+    /// A ship told to wait for a clearance does not pull out to pass, with all the room and
+    /// straight it needs; one passing when told gives the pass up (its move is held no
+    /// longer, and given back); a move to starboard is no pass to give up.
+    #[test]
+    fn a_ship_told_to_wait_neither_starts_a_pass_nor_goes_on_with_one() {
+        let a = Avoidance::new(&AvoidanceSpec::default(), 120.0, 26.0, 8.7).unwrap();
+        let mut seen = head_on(10.0);
+        seen.threat.role = Role::Overtaking;
+        seen.threat.cpa.range_m = 600.0;
+        seen.threat.cpa.relative_speed_m_s = 3.0;
+        let mut open_water = water(500.0);
+        open_water.banks[0].as_mut().unwrap().distance_to_toe_m = 400.0;
+        let mut d = Vec::new();
+        let waiting = Own {
+            waiting: true,
+            ..own(0.0)
+        };
+        let o = Avoider::default().orders(&a, Some(seen), &open_water, &waiting, 0.0, 1.0, &mut d);
+        assert!(o.offset_m >= 0.0, "{}", o.offset_m);
+        assert_eq!(o.hold_back, Some((600.0, 3.0)));
+        let mut passing = Avoider::default();
+        passing.orders(&a, Some(seen), &open_water, &own(0.0), 0.0, 1.0, &mut d);
+        assert!(passing.overtaking());
+        passing.give_up_pass(1.0);
+        assert!(passing.hold_until_s <= 1.0);
+        let mut starboard = Avoider {
+            target_m: 30.0,
+            hold_until_s: 900.0,
+            ..Avoider::default()
+        };
+        starboard.give_up_pass(1.0);
+        assert_eq!(starboard.hold_until_s, 900.0);
     }
 }
