@@ -456,6 +456,16 @@ impl Fairway {
         })
     }
 
+    /// The legs that meet at node `n`.
+    pub fn legs_at(&self, n: usize) -> impl Iterator<Item = &Leg> + '_ {
+        self.legs.iter().filter(move |l| l.from == n || l.to == n)
+    }
+
+    /// Whether node `n` is a junction of the graph: three or more legs meet there.
+    pub fn is_junction(&self, n: usize) -> bool {
+        self.legs_at(n).nth(2).is_some()
+    }
+
     /// The index of node `id`, or an error against `field` of `source` listing the nodes.
     pub fn node_or_error(&self, id: &str, source: &str, field: &str) -> Result<usize, InputError> {
         self.node(id).ok_or_else(|| {

@@ -121,6 +121,18 @@ impl Span {
     /// each other, and they are neither of one movement nor in one lane coming into it
     /// ([`Junction`]).
     pub fn kept_out_by(&self, beam: f64, other: &Span, other_beam: f64) -> bool {
+        self.kept_out_by_gap(beam, other, other_beam, |a, b| path_gap_m(&a.path, &b.path))
+    }
+
+    /// [`Span::kept_out_by`] with the gap between two junctions' paths from `gap_m` (the
+    /// world keeps the gaps it has worked out: a path's points are fixed for the run).
+    pub fn kept_out_by_gap(
+        &self,
+        beam: f64,
+        other: &Span,
+        other_beam: f64,
+        gap_m: impl FnOnce(&Junction, &Junction) -> f64,
+    ) -> bool {
         if self.key() != other.key() {
             return false;
         }
@@ -133,7 +145,7 @@ impl Span {
                     && !b.swung;
                 a.movement != b.movement
                     && !one_lane
-                    && path_gap_m(&a.path, &b.path)
+                    && gap_m(a, b)
                         < 0.5 * (beam + other_beam) + JUNCTION_PASSING_B * beam.max(other_beam)
             }
             _ => {

@@ -1,4 +1,5 @@
-//! Studies over many runs (issues 8 and 9; README "Harbour throughput and risk studies").
+//! Studies over many runs (README "Harbour throughput and risk studies" and "Monte Carlo
+//! encounter studies").
 //!
 //! A Monte Carlo encounter study ([`file`]: the study file) samples two-ship encounters
 //! ([`sampling`]: the distributions; [`encounter`]: one run; [`outcome`]: what it measures), runs them

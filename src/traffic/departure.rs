@@ -56,14 +56,7 @@ pub fn must_wait(
     ) {
         return false;
     }
-    let degree = |n: usize| {
-        fairway
-            .legs
-            .iter()
-            .filter(|l| l.from == n || l.to == n)
-            .count()
-    };
-    let Some(part) = parts.iter().find(|p| degree(p.to) >= 3) else {
+    let Some(part) = parts.iter().find(|p| fairway.is_junction(p.to)) else {
         return false;
     };
     let join = fairway.nodes[part.to].position;

@@ -93,18 +93,15 @@ pub fn junction_spans(
     parts: &[LegPart],
     params: &RouteParams,
 ) -> Vec<Span> {
-    let degree = |n: usize| f.legs.iter().filter(|l| l.from == n || l.to == n).count();
     let mut spans = Vec::new();
     for w in parts.windows(2) {
         let (inp, out) = (&w[0], &w[1]);
         let node = inp.to;
-        if degree(node) < 3 || out.from != node {
+        if !f.is_junction(node) || out.from != node {
             continue;
         }
         let half_width = f
-            .legs
-            .iter()
-            .filter(|l| l.from == node || l.to == node)
+            .legs_at(node)
             .map(|l| 0.5 * l.bottom_width_m)
             .fold(0.0, f64::max);
         // The turn there, from the in-part's last segment to the out-part's first, over the

@@ -147,6 +147,9 @@ pub struct World {
     reach_claims: Vec<reaches::Entry>,
     /// The reach stage's verdicts (world index, the ship waited for), before they are told.
     reach_verdicts: Vec<(usize, Option<usize>)>,
+    /// The gaps between junction paths worked out so far, m, by the two paths' addresses
+    /// ([`reaches`]); only looked up, never iterated.
+    junction_gaps: std::collections::HashMap<(usize, usize), f64>,
     pub pair_counts: PairCounts,
     /// Time every stage into `stage_times` (off by default: reading the clock six times a step
     /// costs about as much as a small stage).
@@ -194,6 +197,7 @@ impl World {
             cursor: Vec::new(),
             reach_claims: Vec::new(),
             reach_verdicts: Vec::new(),
+            junction_gaps: std::collections::HashMap::new(),
             pair_counts: PairCounts::default(),
             profile: false,
             stage_times: StageTimes::default(),

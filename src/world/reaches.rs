@@ -13,6 +13,7 @@
 //! pass over the helmsmen.
 
 use super::World;
+use crate::helm::reach::path_gap_m;
 
 /// One claim, as the stage sorts it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -54,11 +55,12 @@ impl World {
                 .then(a.request_s.total_cmp(&b.request_s))
                 .then(a.id.cmp(&b.id))
         });
+        let (helms, vessels, gaps) = (&self.helms, &self.vessels, &mut self.junction_gaps);
         let span_of = |e: &Entry| {
-            let r = self.helms[e.index]
+            let r = helms[e.index]
                 .route()
                 .expect("a claim is a route helmsman's");
-            (&r.track.spans[e.span], self.vessels[e.index].ship.beam)
+            (&r.track.spans[e.span], vessels[e.index].ship.beam)
         };
         let mut start = 0;
         while start < entries.len() {
@@ -77,7 +79,14 @@ impl World {
                         .iter()
                         .find(|o| {
                             let (other, other_beam) = span_of(o);
-                            span.kept_out_by(beam, other, other_beam)
+                            // Each pair of paths measured once in a run, by the paths'
+                            // addresses (they are shared, never moved, for the run).
+                            span.kept_out_by_gap(beam, other, other_beam, |a, b| {
+                                let key = (a.path.as_ptr() as usize, b.path.as_ptr() as usize);
+                                *gaps
+                                    .entry(key)
+                                    .or_insert_with(|| path_gap_m(&a.path, &b.path))
+                            })
                         })
                         .map(|o| o.id)
                 };
