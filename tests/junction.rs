@@ -167,3 +167,50 @@ fn a_zone_takes_in_the_lane_swung_into_the_other_half() {
     assert!(s.junction.as_ref().unwrap().swung);
     assert!(s.end_m >= swung, "{} < {swung}", s.end_m);
 }
+
+/// A stranded ship holds no junction: a feeder that strands turning into the berth-3 arm, in
+/// the basin's junction zone, does not keep a general cargo ship bound for berth-1 out of
+/// the basin, whose path through it crosses the feeder's (it waited there for good, and the
+/// harbour's traffic behind it).
+#[test]
+fn a_stranded_ship_holds_no_junction() {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fairways/harbour");
+    let text = r#"
+[scenario]
+name = "stranded-at-the-basin"
+dt_s = 0.2
+duration_s = 7200.0
+[water]
+fairway = "fairway.geojson"
+[traffic]
+route_by = "time"
+[[traffic.fleet]]
+ship = "feeder"
+speed_kn = 11.0
+[[traffic.fleet]]
+ship = "general-cargo"
+speed_kn = 10.0
+[[traffic.arrivals]]
+at = "sea"
+times_s = [0.0]
+to = [{ node = "berth-3" }]
+fleet = ["feeder"]
+[[traffic.arrivals]]
+at = "sea"
+times_s = [600.0]
+to = [{ node = "berth-1" }]
+fleet = ["general-cargo"]
+"#;
+    let run = Scenario::parse(text, "stranded.toml", &dir)
+        .unwrap()
+        .run_traffic()
+        .unwrap();
+    let t = &run.traffic.transits;
+    let (feeder, cargo) = (&t[0], &t[1]);
+    // The case needs the feeder stranded in the arm while the other ship comes up to the
+    // basin; a feeder that makes the turn leaves nothing to test here.
+    assert!(feeder.stranded, "{feeder:?}");
+    assert_eq!(feeder.to, "berth-3");
+    assert_eq!(cargo.status(), "arrived", "{cargo:?}");
+    assert!(feeder.stranded_s.unwrap() < cargo.arrived_s.unwrap());
+}

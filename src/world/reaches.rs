@@ -2,7 +2,7 @@
 //! ([`crate::helm::reach`]: an alternating leg, or one with a sum-of-beams limit), decided
 //! for all of them at once, on one thread, in a fixed order.
 //!
-//! A ship in the reach, or already granted it, holds it. The others are taken in the order
+//! A ship in the reach, or already granted it, holds it (a stranded ship holds nothing). The others are taken in the order
 //! they asked (then by id): a ship is granted the reach if no ship holding it comes the other
 //! way with beams too wide to meet it, and no ship that asked before it and still waits
 //! would be in its way (so that ships sailing one way do not keep the reach from a ship
@@ -37,6 +37,14 @@ impl World {
         for (k, h) in self.helms.iter().enumerate() {
             let Some(r) = h.route() else { continue };
             let Some(c) = r.reach.claim else { continue };
+            // A stranded ship holds nothing: it is an obstacle the others see (broadcast as
+            // stopped) and keep their distance from, or pass where there is room. Measured on
+            // the bundled harbour: a feeder stranded in the berth-3 arm, still in the basin's
+            // junction zone, held the basin's clearance for the rest of the run; a ship bound
+            // for berth-1 waited for it, and the 17 behind that ship for them.
+            if self.stranded[k] {
+                continue;
+            }
             entries.push(Entry {
                 key: r.track.spans[c.span].key(),
                 holds: c.granted || c.inside,
