@@ -2,6 +2,8 @@
 //! other out, and how far a ship's zone reaches back (README "Harbour throughput and risk
 //! studies": junctions).
 
+mod common;
+
 use std::path::PathBuf;
 
 use narrows::fairway::dist;
@@ -175,15 +177,8 @@ fn a_zone_takes_in_the_lane_swung_into_the_other_half() {
 #[test]
 fn a_stranded_ship_holds_no_junction() {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fairways/harbour");
-    let text = r#"
-[scenario]
-name = "stranded-at-the-basin"
-dt_s = 0.2
-duration_s = 7200.0
-[water]
-fairway = "fairway.geojson"
-[traffic]
-route_by = "time"
+    let text = format!(
+        r#"{}
 [[traffic.fleet]]
 ship = "feeder"
 speed_kn = 11.0
@@ -193,15 +188,17 @@ speed_kn = 10.0
 [[traffic.arrivals]]
 at = "sea"
 times_s = [0.0]
-to = [{ node = "berth-3" }]
+to = [{{ node = "berth-3" }}]
 fleet = ["feeder"]
 [[traffic.arrivals]]
 at = "sea"
 times_s = [600.0]
-to = [{ node = "berth-1" }]
+to = [{{ node = "berth-1" }}]
 fleet = ["general-cargo"]
-"#;
-    let run = Scenario::parse(text, "stranded.toml", &dir)
+"#,
+        common::harbour_header(7200.0, "")
+    );
+    let run = Scenario::parse(&text, "stranded.toml", &dir)
         .unwrap()
         .run_traffic()
         .unwrap();

@@ -25,23 +25,6 @@ fn hour_text() -> String {
     std::fs::read_to_string(root().join("harbour/hour.toml")).unwrap()
 }
 
-/// A scenario's head on the bundled harbour for `duration_s`, routed by time, with `helm`
-/// (a `[traffic.helm]` table, or nothing) after it: the fleet and the arrivals follow.
-fn harbour_header(duration_s: f64, helm: &str) -> String {
-    format!(
-        r#"
-[scenario]
-name = "test"
-dt_s = 0.2
-duration_s = {duration_s:.1}
-[water]
-fairway = "fairway.geojson"
-[traffic]
-route_by = "time"
-{helm}"#
-    )
-}
-
 /// The first `seconds` of the harbour hour.
 fn shortened(seconds: f64) -> String {
     hour_text().replace("duration_s = 3600.0", &format!("duration_s = {seconds:.1}"))
@@ -527,7 +510,7 @@ at = "anchorage"
 times_s = [{due:.1}]
 to = [{{ node = "sea" }}]
 "#,
-            harbour_header(3000.0, "")
+            common::harbour_header(3000.0, "")
         );
         let run = harbour(&text).unwrap().run_traffic().unwrap();
         let t = &run.traffic;
@@ -576,7 +559,7 @@ times_s = [0.0]
 to = [{{ node = "berth-1" }}]
 {fleet}
 "#,
-            harbour_header(10.0, helm)
+            common::harbour_header(10.0, helm)
         )
     };
     let e = input_error(&text("", ""));
@@ -629,7 +612,7 @@ at = "{from}"
 times_s = [0.0]
 to = [{{ node = "berth-3" }}]
 "#,
-            harbour_header(10.0, "")
+            common::harbour_header(10.0, "")
         )
     };
     let e = input_error(&text("berth-2"));
@@ -653,7 +636,7 @@ to = [{{ node = "berth-3" }}]
 /// ended on the bank there). It arrives with no bank contact.
 #[test]
 fn a_lone_ship_turns_into_the_anchorage_clear_of_the_fork() {
-    let text = harbour_header(3000.0, "")
+    let text = common::harbour_header(3000.0, "")
         + r#"
 [[traffic.fleet]]
 ship = "general-cargo"

@@ -46,3 +46,20 @@ pub fn run_to(scenario: &Path, out: &Path) -> Output {
         Path::new("."),
     )
 }
+
+/// A scenario's head on the bundled harbour for `duration_s`, routed by time, with `helm`
+/// (a `[traffic.helm]` table, or nothing) after it: the fleet and the arrivals follow.
+pub fn harbour_header(duration_s: f64, helm: &str) -> String {
+    format!(
+        r#"
+[scenario]
+name = "test"
+dt_s = 0.2
+duration_s = {duration_s:.1}
+[water]
+fairway = "fairway.geojson"
+[traffic]
+route_by = "time"
+{helm}"#
+    )
+}
