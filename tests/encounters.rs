@@ -275,7 +275,7 @@ fn the_overtaker_holds_back_in_the_narrow_reach_and_passes_where_it_widens() {
         .find(|r| r[0] >= agreed - 1e-9)
         .unwrap();
     assert!(at[1] > 2820.0, "agreed at {at:?}");
-    // The slow ship answers (rule 34(c)(ii)) and makes room (rule 9(e)(i)) once the fast one
+    // The slow ship answers (rule 34(c)(ii)) and holds its lane (rule 9(e)(i)) once the fast one
     // has agreed and is passing, not before.
     let answered = o.decisions["slow-0"]
         .iter()

@@ -36,8 +36,14 @@
 //! - a close pass with no encounter class (rule 8): away from the other ship, unless passing
 //!   it;
 //! - being overtaken by a ship that is passing by agreement (its helmsman's behaviour is
-//!   overtaking): agreeing (the 34(c)(ii) signal is the decision's rule) and making room to
-//!   starboard, half of what the pass lacks of the passing distance (rule 9(e)(i));
+//!   overtaking): agreeing (the 34(c)(ii) signal is the decision's rule) and holding its lane
+//!   (rule 9(e)(i) asks for the action that permits safe passing; the overtaking ship passes
+//!   only where the room to port holds the passing distance). A choice, measured: making room
+//!   to starboard by half of what the pass lacked, a feeder overtaken in the 220 m inner
+//!   channel came within 45 m of the bank's toe, the bank's suction swung its bow to port
+//!   against hard-over starboard rudder, and it sheered into the ferry passing it; over four
+//!   seeds of 6 h x 8, holding the lane took the contacts between two ships from 11 to 6
+//!   (873 and 903 transits);
 //! - stand on (rule 17), and being overtaken otherwise: course and speed held.
 //!
 //! Every decision, a new part against a new counterpart, is kept with its rule and reason
@@ -184,6 +190,11 @@ impl Avoider {
         self.current.map(|c| c.0)
     }
 
+    /// The counterpart (world id) of the part in force, if any.
+    pub fn counterpart(&self) -> Option<usize> {
+        self.current.map(|c| c.2)
+    }
+
     /// This step's orders, at time `now_s`, for `own` ship in `local` water seeing `seen`; a
     /// new decision goes to `decisions`.
     ///
@@ -283,11 +294,10 @@ impl Avoider {
                     hold_back = Some((t.cpa.range_m, t.cpa.relative_speed_m_s));
                 }
                 // Being overtaken by a ship that signalled and is passing (its helmsman
-                // overtaking by agreement): agree (rule 34(c)(ii)) and make room to starboard
-                // (rule 9(e)(i)), half of what the pass lacks of the passing distance.
+                // overtaking by agreement): agree (rule 34(c)(ii)) and hold the lane (rule
+                // 9(e)(i)'s action to permit safe passing is the steady course: the overtaking
+                // ship passes only where the room to port holds the passing distance).
                 Role::Overtaken if s.other_overtaking => {
-                    self.move_by(0.5 * lacking, at, a);
-                    self.hold_until_s = self.hold_until_s.max(until);
                     rule = "rule 9(e)(i), 34(c)(ii)";
                 }
                 _ => {}

@@ -328,3 +328,38 @@ fn a_ship_told_to_wait_neither_starts_a_pass_nor_goes_on_with_one() {
     starboard.give_up_pass(1.0);
     assert_eq!(starboard.hold_until_s, 900.0);
 }
+
+/// Being overtaken by a ship that signalled and is passing, it agrees (rule 34(c)(ii)) and
+/// holds its lane, with 200 m of room to starboard: the overtaking ship passes only where its
+/// own room to port holds the passing distance (module header: moving aside toward the bank
+/// set up bank-suction sheers into the passing ship). Before the other signals, no decision
+/// of agreement.
+#[test]
+fn a_ship_being_overtaken_agrees_and_holds_its_lane() {
+    let a = Avoidance::new(&AvoidanceSpec::default(), 120.0, 26.0, 8.7).unwrap();
+    let mut seen = head_on(20.0);
+    seen.threat.role = Role::Overtaken;
+    seen.threat.cpa.relative_speed_m_s = 2.0;
+    seen.other_overtaking = true;
+    let mut av = Avoider::default();
+    let mut d = Vec::new();
+    for k in 0..60 {
+        let o = av.orders(
+            &a,
+            Some(seen),
+            &water(200.0),
+            &own(0.0),
+            k as f64,
+            1.0,
+            &mut d,
+        );
+        assert_eq!(o.offset_m, 0.0, "{o:?}");
+        assert_eq!(o.speed_cap_m_s, None);
+    }
+    assert_eq!(d.len(), 1);
+    assert_eq!(d[0].rule, "rule 9(e)(i), 34(c)(ii)");
+    seen.other_overtaking = false;
+    let mut d = Vec::new();
+    Avoider::default().orders(&a, Some(seen), &water(200.0), &own(0.0), 0.0, 1.0, &mut d);
+    assert_ne!(d[0].rule, "rule 9(e)(i), 34(c)(ii)");
+}

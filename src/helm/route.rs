@@ -93,6 +93,10 @@ pub struct RouteFollower {
     /// Stopped and ordered to stay stopped (waiting for a reach, a gap, or the ship ahead):
     /// the world holds it where it is ([`HOLD_M_S`]).
     pub holding: bool,
+    /// The ship (world id) it kept its distance to at its last orders, if that held its speed
+    /// down: it comes to a reach or a junction after that ship, whatever the order the two
+    /// asked for it in ([`crate::world`]'s meeting rules stage).
+    pub kept_behind: Option<usize>,
 }
 
 /// A route helmsman whose ship is slower than this through the water, ordered no faster,
@@ -142,6 +146,7 @@ impl RouteFollower {
             obstacles: Vec::new(),
             move_course: 0.0,
             holding: false,
+            kept_behind: None,
         }
     }
 
@@ -333,34 +338,44 @@ impl RouteFollower {
         // not in its lane (stopped across it, or on its bank), that ship: its gap midship to
         // midship less a length (two ships of this one's length), its speed this one's less
         // the speed it closes at.
-        let held = avoid
-            .and_then(|o| o.hold_back)
-            .map(|(range, closing)| Ahead {
+        let held = avoid.and_then(|o| o.hold_back).map(|(range, closing)| {
+            let a = Ahead {
                 gap_m: range - v.ship.lpp,
                 speed_m_s: (v.state[3] - closing).max(0.0),
                 id: 0,
                 oncoming: false,
-            });
+            };
+            (a, self.avoider.counterpart())
+        });
         // A broadcast obstacle in its lane ahead (traffic::broadcast).
         let lpp = v.ship.lpp;
         let blocked = self
             .obstacles
             .iter()
             .filter(|o| o.along_m > self.along_m)
-            .map(|o| o.stop_at_m(self.along_m, lpp) - self.along_m)
-            .min_by(f64::total_cmp)
-            .map(|gap_m| Ahead {
-                gap_m,
-                speed_m_s: 0.0,
-                id: 0,
-                oncoming: false,
+            .map(|o| (o.stop_at_m(self.along_m, lpp) - self.along_m, o.id))
+            .min_by(|a, b| a.0.total_cmp(&b.0))
+            .map(|(gap_m, id)| {
+                let a = Ahead {
+                    gap_m,
+                    speed_m_s: 0.0,
+                    id: 0,
+                    oncoming: false,
+                };
+                (a, Some(id))
             });
-        let nearest = [felt.ahead.or(held), blocked]
+        // Each with the ship it is (world id), where known.
+        let nearest = [felt.ahead.map(|a| (a, Some(a.id))).or(held), blocked]
             .into_iter()
             .flatten()
-            .min_by(|a, b| a.gap_m.total_cmp(&b.gap_m));
-        if let Some(a) = nearest {
+            .min_by(|a, b| a.0.gap_m.total_cmp(&b.0.gap_m));
+        self.kept_behind = None;
+        if let Some((a, id)) = nearest {
             let follow = follow_speed_m_s(&a, p.follow_gap_m, p.follow_time_s);
+            // Held by it, or by it as much as by anything else.
+            if follow <= u_d {
+                self.kept_behind = id;
+            }
             if follow < u_d {
                 u_d = follow;
                 keeping = true;

@@ -46,10 +46,11 @@ pub use crate::helm::threat::STOPPED_M_S;
 /// stop, or gets under way, over minutes).
 pub const RENEW_S: f64 = 10.0;
 
-/// A stranded or stopped vessel as broadcast: midship [north, east], heading, length and
-/// beam, and whether it is stranded.
+/// A stranded or stopped vessel as broadcast: its world id, midship [north, east], heading,
+/// length and beam, and whether it is stranded.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Stranded {
+    pub id: usize,
     pub at: [f64; 2],
     pub heading: f64,
     pub lpp_m: f64,
@@ -76,6 +77,7 @@ pub fn stranded(world: &World) -> Vec<(usize, Stranded)> {
             (
                 i,
                 Stranded {
+                    id: world.ids[i],
                     at: [v.state[0], v.state[1]],
                     heading: v.state[2],
                     lpp_m: v.ship.lpp,
@@ -90,6 +92,8 @@ pub fn stranded(world: &World) -> Vec<(usize, Stranded)> {
 /// A stranded vessel on a track, m along it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Obstacle {
+    /// Its world id.
+    pub id: usize,
     /// Its midship.
     pub along_m: f64,
     /// Its half extent along the track.
@@ -143,6 +147,7 @@ pub fn on_track(
                     IN_LANE_B * beam_m
                 };
                 (dist(o.at, q) < 0.5 * beam_m + margin + across).then(|| Obstacle {
+                    id: o.id,
                     along_m: track.segment_start_m(k) + dist(a, q),
                     half_length_m: 0.5 * (o.lpp_m * c + o.beam_m * s),
                     segment_start_m: if o.stranded {
@@ -195,6 +200,7 @@ mod tests {
 
     fn hull(at: [f64; 2], heading: f64) -> Stranded {
         Stranded {
+            id: 0,
             at,
             heading,
             lpp_m: 120.0,

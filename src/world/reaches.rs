@@ -2,7 +2,15 @@
 //! ([`crate::helm::reach`]: an alternating leg, or one with a sum-of-beams limit), decided
 //! for all of them at once, on one thread, in a fixed order.
 //!
-//! A ship in the reach, or already granted it, holds it (a stranded ship holds nothing). The others are taken in the order
+//! A ship in the reach, or already granted it, holds it (a stranded ship holds nothing). A
+//! ship stopped behind another that waits for the same reach (keeping its distance to it,
+//! [`crate::helm::route::RouteFollower::kept_behind`]) waits for it: it cannot go through the
+//! reach first, so it neither holds a grant nor keeps others out ([`order`]). Measured on the
+//! bundled harbour: a general cargo ship bound for berth-3 asked for the basin's clearance
+//! from further out than the inland ship ahead of it in its lane (its stopping distance is
+//! longer), was granted it first, swung wide (so it goes through alone), and came up behind
+//! the inland ship stopped for it; neither moved again, nor did the 15 ships behind them.
+//! The others are taken in the order
 //! they asked (then by id): a ship is granted the reach if no ship holding it comes the other
 //! way with beams too wide to meet it, and no ship that asked before it and still waits
 //! would be in its way (so that ships sailing one way do not keep the reach from a ship
@@ -22,11 +30,56 @@ pub struct Entry {
     key: (bool, usize),
     /// Holders first.
     holds: bool,
+    /// Granted at the last step, and its bow in the reach.
+    granted: bool,
+    inside: bool,
+    /// The ship it keeps its distance to, and, where that ship waits for the same reach,
+    /// the same: it waits behind it ([`order`]).
+    kept_behind: Option<usize>,
+    behind: Option<usize>,
     request_s: f64,
     id: usize,
     /// World index, and the span's index in its track.
     index: usize,
     span: usize,
+}
+
+/// The order the claims are decided in (module header): which ships wait behind another
+/// (a ship stopped keeping its distance to a ship that waits for the same reach, neither
+/// granted it nor in it), and a grant such a ship had is held no longer, even where its bow
+/// is in the reach (the general cargo ship above had come into the basin's zone, abreast of
+/// the inland ship that waited there); then grouped by reach, the holders first, by the time
+/// they asked, then by id.
+fn order(entries: &mut [Entry]) {
+    // A ship waits for the reach where it has not been granted it and is not in it, or
+    // waits behind another: so a ship behind one that waits behind a third waits too (the
+    // passes repeat until none changes; each sets a ship's wait for good, so at most one
+    // pass a ship).
+    let waits = |o: &Entry| (!o.granted && !o.inside) || o.behind.is_some();
+    let mut changed = true;
+    while changed {
+        changed = false;
+        for k in 0..entries.len() {
+            let e = entries[k];
+            let Some(ahead) = e.kept_behind.filter(|_| e.behind.is_none()) else {
+                continue;
+            };
+            if entries
+                .iter()
+                .any(|o| o.id == ahead && o.key == e.key && waits(o))
+            {
+                entries[k].behind = Some(ahead);
+                entries[k].holds = false;
+                changed = true;
+            }
+        }
+    }
+    entries.sort_by(|a, b| {
+        (a.key, !a.holds)
+            .cmp(&(b.key, !b.holds))
+            .then(a.request_s.total_cmp(&b.request_s))
+            .then(a.id.cmp(&b.id))
+    });
 }
 
 impl World {
@@ -48,6 +101,10 @@ impl World {
             entries.push(Entry {
                 key: r.track.spans[c.span].key(),
                 holds: c.granted || c.inside,
+                granted: c.granted,
+                inside: c.inside,
+                kept_behind: r.kept_behind.filter(|_| r.holding),
+                behind: None,
                 request_s: c.request_s,
                 id: self.ids[k],
                 index: k,
@@ -57,12 +114,7 @@ impl World {
         if entries.is_empty() {
             return;
         }
-        entries.sort_by(|a, b| {
-            (a.key, !a.holds)
-                .cmp(&(b.key, !b.holds))
-                .then(a.request_s.total_cmp(&b.request_s))
-                .then(a.id.cmp(&b.id))
-        });
+        order(entries);
         let (helms, vessels, gaps) = (&self.helms, &self.vessels, &mut self.junction_gaps);
         let span_of = |e: &Entry| {
             let r = helms[e.index]
@@ -76,15 +128,18 @@ impl World {
             let end = start + entries[start..].iter().take_while(|e| e.key == key).count();
             for k in start..end {
                 let e = entries[k];
-                // In its way: a ship before it in the order (a holder, or one that asked
-                // earlier) coming the other way too wide to meet, or whose path through the
-                // junction nears its own.
+                // In its way: the ship it waits behind; or a ship before it in the order (a
+                // holder, or one that asked earlier and waits behind none) coming the other
+                // way too wide to meet, or whose path through the junction nears its own.
                 let blocker = if e.holds {
                     None
+                } else if e.behind.is_some() {
+                    e.behind
                 } else {
                     let (span, beam) = span_of(&e);
                     entries[start..k]
                         .iter()
+                        .filter(|o| o.behind.is_none())
                         .find(|o| {
                             let (other, other_beam) = span_of(o);
                             // Each pair of paths measured once in a run, by the paths'
@@ -110,5 +165,77 @@ impl World {
             c.granted = blocker.is_none();
             c.holder = blocker;
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn entry(id: usize, request_s: f64, granted: bool, kept_behind: Option<usize>) -> Entry {
+        Entry {
+            key: (true, 7),
+            holds: granted,
+            granted,
+            inside: false,
+            kept_behind,
+            behind: None,
+            request_s,
+            id,
+            index: id,
+            span: 0,
+        }
+    }
+
+    /// A ship stopped keeping its distance to one that waits for the same reach waits behind
+    /// it, and a grant it had is held no longer (1 asked first and was granted, then came up
+    /// behind 2, which waits), even with its bow in the reach; behind a ship granted the
+    /// reach, in it, or waiting for another reach, it waits behind none.
+    #[test]
+    fn a_ship_held_behind_one_waiting_for_the_reach_waits_behind_it() {
+        let mut e = vec![entry(1, 5.0, true, Some(2)), entry(2, 10.0, false, None)];
+        order(&mut e);
+        let ids: Vec<usize> = e.iter().map(|x| x.id).collect();
+        assert_eq!(ids, vec![1, 2]);
+        assert_eq!(e[0].behind, Some(2));
+        assert!(!e[0].holds);
+        assert_eq!(e[1].behind, None);
+        for ahead in [
+            entry(2, 10.0, true, None),
+            Entry {
+                inside: true,
+                ..entry(2, 10.0, false, None)
+            },
+            Entry {
+                key: (true, 8),
+                ..entry(2, 10.0, false, None)
+            },
+        ] {
+            let mut e = vec![entry(1, 5.0, true, Some(2)), ahead];
+            order(&mut e);
+            let one = e.iter().find(|x| x.id == 1).unwrap();
+            assert!(one.behind.is_none() && one.holds, "{e:?}");
+        }
+        let mut e = vec![
+            Entry {
+                inside: true,
+                ..entry(1, 5.0, true, Some(2))
+            },
+            entry(2, 10.0, false, None),
+        ];
+        order(&mut e);
+        assert!(!e[0].holds && e[0].behind == Some(2));
+        // A ship granted the reach behind one in it that waits behind a third waits too.
+        let mut e = vec![
+            entry(3, 1.0, true, Some(1)),
+            Entry {
+                inside: true,
+                ..entry(1, 5.0, false, Some(2))
+            },
+            entry(2, 10.0, false, None),
+        ];
+        order(&mut e);
+        let three = e.iter().find(|x| x.id == 3).unwrap();
+        assert!(!three.holds && three.behind == Some(1), "{e:?}");
     }
 }
