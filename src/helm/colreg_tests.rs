@@ -159,6 +159,23 @@ fn a_lagging_ship_is_not_asked_for_the_same_move_again() {
     assert!((near.offset_m - 34.0).abs() < 1e-9);
 }
 
+/// A ship ahead in its lane, `range_m` off, closed on at `closing_m_s`: the overtaking
+/// ship's threat.
+fn overtaking(range_m: f64, closing_m_s: f64) -> Seen {
+    let mut seen = head_on(10.0);
+    seen.threat.role = Role::Overtaking;
+    seen.threat.cpa.range_m = range_m;
+    seen.threat.cpa.relative_speed_m_s = closing_m_s;
+    seen
+}
+
+/// A reach with `port_toe_m` of room to port and 500 m to starboard.
+fn reach(port_toe_m: f64) -> Local {
+    let mut w = water(500.0);
+    w.banks[0].as_mut().unwrap().distance_to_toe_m = port_toe_m;
+    w
+}
+
 /// A ship that held back behind a slower one down to its speed (closing at 0.1 m/s) judges
 /// the pass at its service speed: at 10 m/s against the other's 4.9, (600 + 2 x 120) / 5.1
 /// = 165 s and 1,650 m, which 1,700 m of straight holds and 1,600 m does not; at its
@@ -166,12 +183,8 @@ fn a_lagging_ship_is_not_asked_for_the_same_move_again() {
 #[test]
 fn a_ship_held_back_to_the_others_speed_judges_the_pass_at_its_service_speed() {
     let a = Avoidance::new(&AvoidanceSpec::default(), 120.0, 26.0, 8.7).unwrap();
-    let mut seen = head_on(10.0);
-    seen.threat.role = Role::Overtaking;
-    seen.threat.cpa.range_m = 600.0;
-    seen.threat.cpa.relative_speed_m_s = 0.1;
-    let mut open_water = water(500.0);
-    open_water.banks[0].as_mut().unwrap().distance_to_toe_m = 400.0;
+    let seen = overtaking(600.0, 0.1);
+    let open_water = reach(400.0);
     let mut d = Vec::new();
     let held = |straight_m: f64, service_m_s: f64| Own {
         straight_ahead_m: straight_m,
@@ -195,17 +208,11 @@ fn a_ship_held_back_to_the_others_speed_judges_the_pass_at_its_service_speed() {
 #[test]
 fn a_ship_that_may_not_pass_holds_back_behind_the_one_ahead() {
     let a = Avoidance::new(&AvoidanceSpec::default(), 120.0, 26.0, 8.7).unwrap();
-    let mut seen = head_on(10.0);
-    seen.threat.role = Role::Overtaking;
-    seen.threat.cpa.range_m = 600.0;
-    seen.threat.cpa.relative_speed_m_s = 3.0;
+    let seen = overtaking(600.0, 3.0);
     let mut d = Vec::new();
     // 400 m of room to port holds the pass (104 m abeam and 78 m for an oncoming ship,
     // plus half the beam and the clearance); 40 m is far less.
-    let mut open_water = water(500.0);
-    open_water.banks[0].as_mut().unwrap().distance_to_toe_m = 400.0;
-    let mut narrow = water(500.0);
-    narrow.banks[0].as_mut().unwrap().distance_to_toe_m = 40.0;
+    let (open_water, narrow) = (reach(400.0), reach(40.0));
     let o = Avoider::default().orders(&a, Some(seen), &narrow, &own(0.0), 0.0, 1.0, &mut d);
     assert_eq!(o.hold_back, Some((600.0, 3.0)));
     assert_eq!(d[0].rule, "rule 9(e)");
@@ -301,12 +308,8 @@ fn an_overtaking_ship_stays_the_overtaking_ship_until_it_is_past() {
 #[test]
 fn a_ship_told_to_wait_neither_starts_a_pass_nor_goes_on_with_one() {
     let a = Avoidance::new(&AvoidanceSpec::default(), 120.0, 26.0, 8.7).unwrap();
-    let mut seen = head_on(10.0);
-    seen.threat.role = Role::Overtaking;
-    seen.threat.cpa.range_m = 600.0;
-    seen.threat.cpa.relative_speed_m_s = 3.0;
-    let mut open_water = water(500.0);
-    open_water.banks[0].as_mut().unwrap().distance_to_toe_m = 400.0;
+    let seen = overtaking(600.0, 3.0);
+    let open_water = reach(400.0);
     let mut d = Vec::new();
     let waiting = Own {
         waiting: true,

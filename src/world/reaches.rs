@@ -28,8 +28,6 @@ use crate::helm::reach::path_gap_m;
 pub struct Entry {
     /// The reach's leg or the junction's node ([`crate::helm::reach::Span::key`]).
     key: (bool, usize),
-    /// Holders first.
-    holds: bool,
     /// Granted at the last step, and its bow in the reach.
     granted: bool,
     inside: bool,
@@ -44,6 +42,13 @@ pub struct Entry {
     span: usize,
 }
 
+impl Entry {
+    /// It holds the reach (decided first): granted it, or in it, and waiting behind no one.
+    fn holds(&self) -> bool {
+        (self.granted || self.inside) && self.behind.is_none()
+    }
+}
+
 /// The order the claims are decided in (module header): which ships wait behind another
 /// (a ship stopped keeping its distance to a ship that waits for the same reach, neither
 /// granted it nor in it), and a grant such a ship had is held no longer, even where its bow
@@ -51,11 +56,9 @@ pub struct Entry {
 /// the inland ship that waited there); then grouped by reach, the holders first, by the time
 /// they asked, then by id.
 fn order(entries: &mut [Entry]) {
-    // A ship waits for the reach where it has not been granted it and is not in it, or
-    // waits behind another: so a ship behind one that waits behind a third waits too (the
-    // passes repeat until none changes; each sets a ship's wait for good, so at most one
-    // pass a ship).
-    let waits = |o: &Entry| (!o.granted && !o.inside) || o.behind.is_some();
+    // A ship waits for the reach where it does not hold it: so a ship behind one that waits
+    // behind a third waits too (the passes repeat until none changes; each sets a ship's
+    // wait for good, so at most one pass a ship).
     let mut changed = true;
     while changed {
         changed = false;
@@ -66,17 +69,16 @@ fn order(entries: &mut [Entry]) {
             };
             if entries
                 .iter()
-                .any(|o| o.id == ahead && o.key == e.key && waits(o))
+                .any(|o| o.id == ahead && o.key == e.key && !o.holds())
             {
                 entries[k].behind = Some(ahead);
-                entries[k].holds = false;
                 changed = true;
             }
         }
     }
     entries.sort_by(|a, b| {
-        (a.key, !a.holds)
-            .cmp(&(b.key, !b.holds))
+        (a.key, !a.holds())
+            .cmp(&(b.key, !b.holds()))
             .then(a.request_s.total_cmp(&b.request_s))
             .then(a.id.cmp(&b.id))
     });
@@ -100,7 +102,6 @@ impl World {
             }
             entries.push(Entry {
                 key: r.track.spans[c.span].key(),
-                holds: c.granted || c.inside,
                 granted: c.granted,
                 inside: c.inside,
                 kept_behind: r.kept_behind.filter(|_| r.holding),
@@ -131,7 +132,7 @@ impl World {
                 // In its way: the ship it waits behind; or a ship before it in the order (a
                 // holder, or one that asked earlier and waits behind none) coming the other
                 // way too wide to meet, or whose path through the junction nears its own.
-                let blocker = if e.holds {
+                let blocker = if e.holds() {
                     None
                 } else if e.behind.is_some() {
                     e.behind
@@ -175,7 +176,6 @@ mod tests {
     fn entry(id: usize, request_s: f64, granted: bool, kept_behind: Option<usize>) -> Entry {
         Entry {
             key: (true, 7),
-            holds: granted,
             granted,
             inside: false,
             kept_behind,
@@ -198,7 +198,7 @@ mod tests {
         let ids: Vec<usize> = e.iter().map(|x| x.id).collect();
         assert_eq!(ids, vec![1, 2]);
         assert_eq!(e[0].behind, Some(2));
-        assert!(!e[0].holds);
+        assert!(!e[0].holds());
         assert_eq!(e[1].behind, None);
         for ahead in [
             entry(2, 10.0, true, None),
@@ -214,7 +214,7 @@ mod tests {
             let mut e = vec![entry(1, 5.0, true, Some(2)), ahead];
             order(&mut e);
             let one = e.iter().find(|x| x.id == 1).unwrap();
-            assert!(one.behind.is_none() && one.holds, "{e:?}");
+            assert!(one.behind.is_none() && one.holds(), "{e:?}");
         }
         let mut e = vec![
             Entry {
@@ -224,7 +224,7 @@ mod tests {
             entry(2, 10.0, false, None),
         ];
         order(&mut e);
-        assert!(!e[0].holds && e[0].behind == Some(2));
+        assert!(!e[0].holds() && e[0].behind == Some(2));
         // A ship granted the reach behind one in it that waits behind a third waits too.
         let mut e = vec![
             entry(3, 1.0, true, Some(1)),
@@ -236,6 +236,6 @@ mod tests {
         ];
         order(&mut e);
         let three = e.iter().find(|x| x.id == 3).unwrap();
-        assert!(!three.holds && three.behind == Some(1), "{e:?}");
+        assert!(!three.holds() && three.behind == Some(1), "{e:?}");
     }
 }
