@@ -29,7 +29,10 @@
 //!   two of its own lengths more at the speed it closes at, and `clear_s`). Where the reach is
 //!   too narrow it does not pass, nor does it pass a ship that is stopped (waiting for a
 //!   reach or a gap, or stranded: a port holds the traffic behind an incident until it is
-//!   cleared): the keeping of distance to the ship ahead holds it back ([`super::route`]).
+//!   cleared) or lies in a queue behind one ([`crate::world::queue`]), nor one with less than
+//!   [`RETURN_ROOM_L`] of its lengths to the ship ahead of it (no room to come back into the
+//!   lane), nor in a planned turn: the keeping of distance to the ship ahead holds it back
+//!   ([`super::route`]).
 //!   Measured on the bundled harbour (6 h): a ship passing two ships stranded in the middle
 //!   of the outer channel took the port side of its own lane, the side they lay on, and ran
 //!   into them;
@@ -97,6 +100,14 @@ pub struct Own {
     /// queue of five waiting for the fork; the next ship ran into it.
     pub waiting: bool,
 }
+
+/// The room ahead of a ship to be overtaken, to the ship it has ahead in its lane, that a
+/// pass asks for, in the overtaking ship's lengths: a length to come back into the lane in and
+/// a length clear either side of it (the pass ends a length clear ahead, [`pass_s`]). A
+/// choice, measured: passing a ship that kept its distance to a slower one ahead, a general
+/// cargo ship came alongside it in the bend into the bundled harbour's basin with no room
+/// to come back ahead of it, and the two touched as the one passed turned.
+pub const RETURN_ROOM_L: f64 = 3.0;
 
 /// How long a ship overtaking at `cpa` takes to pass, s: to come up the range and two of its
 /// lengths `length_m` more (a length clear ahead) at the speed it closes at.
@@ -277,6 +288,7 @@ impl Avoider {
                         && room(Side::Port) - at >= abreast + a.threat.passing_distance_m
                         && (self.overtaking()
                             || (pass_m(own, &t.cpa, a.length_m) <= own.straight_ahead_m
+                                && s.other_room_ahead_m >= RETURN_ROOM_L * a.length_m
                                 && own.alongside_m[0]
                                     >= abreast + a.threat.passing_distance_m)) =>
                 {

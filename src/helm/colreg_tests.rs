@@ -83,6 +83,7 @@ fn head_on(dcpa_m: f64) -> Seen {
         other_id: 1,
         other_overtaking: false,
         other_stopped: false,
+        other_room_ahead_m: f64::INFINITY,
     }
 }
 
@@ -272,6 +273,32 @@ fn a_ship_that_may_not_pass_holds_back_behind_the_one_ahead() {
     assert_eq!(o.offset_m, 0.0);
     let o = passing.orders(&a, Some(stopped), &open_water, &own(0.0), 2.0, 1.0, &mut d);
     assert_eq!(o.hold_back, Some((600.0, 3.0)));
+    // A ship with less than three of the overtaker's lengths (360 m) to the ship ahead of it
+    // leaves no room to come back into the lane: not passed; with 360 m it is. A ship
+    // already passing goes on.
+    let room = |m: f64| Seen {
+        other_room_ahead_m: m,
+        ..seen
+    };
+    let mut start = |s: Seen| {
+        Avoider::default()
+            .orders(&a, Some(s), &open_water, &own(0.0), 0.0, 1.0, &mut d)
+            .hold_back
+    };
+    assert_eq!(start(room(359.0)), Some((600.0, 3.0)));
+    assert_eq!(start(room(3.0 * 120.0)), None);
+    let mut passing = Avoider::default();
+    passing.orders(&a, Some(seen), &open_water, &own(0.0), 0.0, 1.0, &mut d);
+    let o = passing.orders(
+        &a,
+        Some(room(100.0)),
+        &open_water,
+        &own(0.0),
+        1.0,
+        1.0,
+        &mut d,
+    );
+    assert_eq!(o.hold_back, None);
 }
 
 /// Rule 13(d): once overtaking (or being overtaken) against a ship, a later bearing that

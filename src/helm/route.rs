@@ -97,6 +97,10 @@ pub struct RouteFollower {
     /// down: it comes to a reach or a junction after that ship, whatever the order the two
     /// asked for it in ([`crate::world`]'s meeting rules stage).
     pub kept_behind: Option<usize>,
+    /// The gap to the nearest ship or obstacle ahead in its lane at its last orders, m
+    /// (infinite: none seen): the room a ship overtaking it has to come back into its lane
+    /// ahead of it ([`super::colreg`]).
+    pub room_ahead_m: f64,
 }
 
 /// A route helmsman whose ship is slower than this through the water, ordered no faster,
@@ -147,6 +151,7 @@ impl RouteFollower {
             move_course: 0.0,
             holding: false,
             kept_behind: None,
+            room_ahead_m: f64::INFINITY,
         }
     }
 
@@ -154,8 +159,14 @@ impl RouteFollower {
     /// to port and nothing to stop for, m: to the first bend of [`super::turn::MIN_TURN_DEG`]
     /// or more, the first segment narrower to port than the one it is on (the lane's short
     /// joins at a node are not bends), or where it must stop short of a broadcast obstacle (a
-    /// ship waiting behind the same obstacle is not worth passing).
+    /// ship waiting behind the same obstacle is not worth passing). None in a planned turn
+    /// under way. Measured on the bundled harbour: a general cargo ship turning off the basin
+    /// into the berth-3 arm, its segment already the arm's, judged the arm straight for a
+    /// pass of the inland ship ahead of it, pulled out in the turn and ended on the arm's bank.
     pub fn straight_ahead_m(&self, lpp_m: f64) -> f64 {
+        if self.turning.is_some() {
+            return 0.0;
+        }
         let t = &*self.track;
         let k = self.segment;
         let port = t.room_m(k)[0];
@@ -370,6 +381,7 @@ impl RouteFollower {
             .flatten()
             .min_by(|a, b| a.0.gap_m.total_cmp(&b.0.gap_m));
         self.kept_behind = None;
+        self.room_ahead_m = nearest.map_or(f64::INFINITY, |(a, _)| a.gap_m);
         if let Some((a, id)) = nearest {
             let follow = follow_speed_m_s(&a, p.follow_gap_m, p.follow_time_s);
             // Held by it, or by it as much as by anything else.
@@ -442,11 +454,18 @@ impl RouteFollower {
         v.rps_order = if braking {
             self.speed
                 .order_braking(u_d, v.state[3], dt, v.ship.max_rps)
-        } else if self.avoider.role().is_none()
+        } else if avoid.and_then(|o| o.speed_cap_m_s).is_none()
             && (v.rudder_order - self.neutral).abs() > speed::TURN_REVS_RUDDER_DEG.to_radians()
         {
+            // Acting on another ship, the revolutions of its speed only, no kick; giving way
+            // at a capped speed (rule 8(e)), no floor: it slows. Measured on the bundled
+            // harbour: a general cargo ship passing another in its turn into a berth arm,
+            // hard over at 17 rpm (the orders of a ship easing), turned at 0.16 deg/s and
+            // ended on the arm's bank.
             let (u, max_rps) = (v.state[3], v.ship.max_rps);
-            if v.rudder_order.abs() >= speed::KICK_RUDDER * v.ship.rudder.max {
+            if self.avoider.role().is_none()
+                && v.rudder_order.abs() >= speed::KICK_RUDDER * v.ship.rudder.max
+            {
                 self.speed
                     .order_kick(u_d, u, dt, max_rps, self.service_speed_m_s)
             } else {

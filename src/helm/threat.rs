@@ -219,8 +219,13 @@ pub struct Seen {
     pub other_overtaking: bool,
     /// The other ship is stopped (slower than [`STOPPED_M_S`]: waiting, or stranded), or is
     /// told to wait for a reach or a junction and slowing to its stop (its helmsman's
-    /// behaviour: a ship that waits for a clearance is not passed, it is waited behind).
+    /// behaviour: a ship that waits for a clearance is not passed, it is waited behind), or
+    /// is kept behind such a ship: it lies in a queue ([`crate::world::queue`]).
     pub other_stopped: bool,
+    /// The room ahead of the other ship in its lane, to the ship or obstacle it has ahead, m
+    /// (infinite: none, or not a route helmsman's ship;
+    /// [`crate::helm::route::RouteFollower::room_ahead_m`]).
+    pub other_room_ahead_m: f64,
 }
 
 /// The threat `other` is to `own`, if any: within perception range, closing, and passing

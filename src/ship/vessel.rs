@@ -505,12 +505,18 @@ impl Vessel {
             .0
     }
 
-    /// Stages 2-4 after `sense`: actuators, integration, divergence check.
-    pub fn advance(&mut self, dt: f64, integrator: Integrator) -> Result<(), Divergence> {
+    /// The rudder and the engine one step of `dt` s toward their orders, at their rates.
+    pub fn actuate(&mut self, dt: f64) {
         let ship = &*self.ship;
         self.rudder = ship.rudder.step(self.rudder_order, self.rudder, dt);
         self.rps = engine::step_rps(self.rps, self.rps_order, ship.rps_rate, dt)
             .clamp(-ship.max_rps, ship.max_rps);
+    }
+
+    /// Stages 2-4 after `sense`: actuators, integration, divergence check.
+    pub fn advance(&mut self, dt: f64, integrator: Integrator) -> Result<(), Divergence> {
+        self.actuate(dt);
+        let ship = &*self.ship;
         ship.hold_rudder(self.rudder, &mut self.coefficients);
         let (delta, n, ext, c) = (self.rudder, self.rps, self.external, &self.coefficients);
         // Heading sin and cos come from an exact anchor within HEADING_ANCHOR_RAD of the

@@ -43,6 +43,7 @@ pub mod contact;
 pub mod events;
 mod felt;
 pub mod pairs;
+pub mod queue;
 pub mod reaches;
 mod vessel_stages;
 
@@ -143,6 +144,8 @@ pub struct World {
     incidence: Vec<u32>,
     incidence_start: Vec<u32>,
     cursor: Vec<u32>,
+    /// Which vessels lie in a queue this step ([`queue`]; workspace of [`World::pairs`]).
+    queued: Vec<bool>,
     /// The claims on reaches with a meeting rule (workspace of [`World::reaches`]).
     reach_claims: Vec<reaches::Entry>,
     /// The reach stage's verdicts (world index, the ship waited for), before they are told.
@@ -195,6 +198,7 @@ impl World {
             incidence: Vec::new(),
             incidence_start: Vec::new(),
             cursor: Vec::new(),
+            queued: Vec::new(),
             reach_claims: Vec::new(),
             reach_verdicts: Vec::new(),
             junction_gaps: std::collections::HashMap::new(),

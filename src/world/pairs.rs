@@ -4,7 +4,7 @@
 
 use rayon::prelude::*;
 
-use super::{Felt, World, map_indexed};
+use super::{Felt, World, map_indexed, queue};
 use crate::helm::threat;
 use crate::interaction::Models;
 use crate::interaction::ship_ship::{self, Kind, ShipShipModel};
@@ -159,6 +159,14 @@ impl World {
             evaluate();
             index();
         }
+        queue::queued_into(
+            &self.helms,
+            &self.hulls,
+            &self.stranded,
+            &self.ids,
+            &mut self.queued,
+        );
+        let queued = &self.queued;
         let (start, incidence, out) = (&self.incidence_start, &self.incidence, &self.pair_out);
         let (dt, hulls) = (self.dt, &self.hulls);
         let (helms, ids, domain) = (&self.helms, &self.ids, self.models.domain);
@@ -220,9 +228,11 @@ impl World {
                         // Measured on the harbour hour of thesis ships: a ship slowing to wait
                         // for the fork's clearance was passed by the one behind it, made
                         // room to starboard as it got under way again, and ran onto the
-                        // inner channel's bank.
-                        other_stopped: hulls[other].speed.abs() < threat::STOPPED_M_S
-                            || helms[other].behaviour() == crate::helm::Behaviour::Waiting,
+                        // inner channel's bank. Or kept behind such a ship: in a queue.
+                        other_stopped: queued[other],
+                        other_room_ahead_m: helms[other]
+                            .route()
+                            .map_or(f64::INFINITY, |r| r.room_ahead_m),
                     });
                 }
                 let Some(p) = o.pair else { continue };

@@ -63,7 +63,11 @@ fn forces(v: &mut Vessel, f: &mut Felt, stranded: bool, s: Setting, dt: f64) {
 
 /// Stage 7 for one vessel: actuators and RK4, interaction forces held; a stranded vessel
 /// stays where it is, and so does one whose helmsman holds its station
-/// ([`crate::helm::route::HOLD_M_S`]), stopped, until it is ordered on.
+/// ([`crate::helm::route::HOLD_M_S`]), stopped, until it is ordered on. A ship holding its
+/// station still works its engine and rudder to their orders: it has stopped its engine
+/// when it is ordered on. Measured on the bundled harbour: held with the engine left at
+/// the astern revolutions that stopped it, a feeder waiting at the basin went astern at
+/// 1.5 kn when it was ordered on, into the ship stopped behind it.
 fn advance(
     v: &mut Vessel,
     stranded: bool,
@@ -72,6 +76,9 @@ fn advance(
     dt: f64,
 ) -> Result<(), Divergence> {
     if stranded || holding {
+        if !stranded {
+            v.actuate(dt);
+        }
         v.state[3..].fill(0.0);
         v.time += dt;
         Ok(())
@@ -193,5 +200,45 @@ impl World {
         };
         self.time += self.dt;
         first.map_or(Ok(()), Err)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ship::{ModelOptions, library};
+
+    /// A ship holding its station stays put, its engine going from the astern revolutions
+    /// that stopped it toward its order (stop) at the engine's rate, and its rudder to its
+    /// order; a stranded one is left as it lies.
+    #[test]
+    fn a_ship_holding_its_station_works_its_engine_and_rudder_to_their_orders() {
+        let ship = library::load("thesis").unwrap();
+        let mut v = Vessel::new("held", ship.clone(), 12.0, ModelOptions::default());
+        let s = Setting {
+            models: Models::default(),
+            policy: ValidityPolicy::default(),
+            integrator: Integrator::Rk4,
+        };
+        let start = |v: &mut Vessel| {
+            v.state = [10.0, 20.0, 0.3, 0.2, 0.1, 0.01];
+            v.rps = -0.5 * ship.max_rps;
+            v.rps_order = 0.0;
+            v.rudder = 0.0;
+            v.rudder_order = 0.2;
+        };
+        start(&mut v);
+        let (dt, steps) = (0.1, 600);
+        for _ in 0..steps {
+            advance(&mut v, false, true, s, dt).unwrap();
+        }
+        assert_eq!(v.state, [10.0, 20.0, 0.3, 0.0, 0.0, 0.0]);
+        // 60 s at the engine's rate is enough to stop it from half astern.
+        let left = (0.5 * ship.max_rps - ship.rps_rate * dt * steps as f64).max(0.0);
+        assert!((v.rps + left).abs() < 1e-9, "{} rev/s", v.rps);
+        assert!((v.rudder - 0.2).abs() < 1e-9, "{} rad", v.rudder);
+        start(&mut v);
+        advance(&mut v, true, false, s, dt).unwrap();
+        assert_eq!((v.rps, v.rudder), (-0.5 * ship.max_rps, 0.0));
     }
 }
