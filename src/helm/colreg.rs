@@ -115,18 +115,29 @@ fn pass_s(cpa: &super::threat::Cpa, length_m: f64) -> f64 {
     (cpa.range_m + 2.0 * length_m) / cpa.relative_speed_m_s.max(0.1)
 }
 
-/// How far an overtaking ship sails while it passes, m: at its present speed and closing
-/// speed ([`pass_s`]), or at its service speed where that passes in less water. A ship that
-/// held back behind a slower one, down to its speed, closes at nearly nothing; at that rate no
-/// straight is long enough, and it would follow for good where it may pass.
-fn pass_m(own: &Own, cpa: &super::threat::Cpa, length_m: f64) -> f64 {
-    let now = own.speed_m_s * pass_s(cpa, length_m);
-    let other_m_s = (own.speed_m_s - cpa.relative_speed_m_s).max(0.0);
-    let closing = own.service_m_s - other_m_s;
-    if closing <= 0.1 {
-        return now;
+/// How far an overtaking ship sails while it passes, m: at its present speed and at its
+/// service speed (the shorter), against the other ship at the speed it makes or, where more,
+/// the speed it is ordered to (`other_ordered_m_s`: a ship getting under way from a queue, or
+/// gathering speed, closes less than it seems to); infinite where neither closes by 0.1 m/s.
+/// A ship that held back behind a slower one, down to its speed, closes at nearly nothing;
+/// at that rate no straight is long enough, and it would follow for good where it may pass:
+/// at its service speed it closes. Measured on the bundled harbour: an inland ship came up
+/// at 4 kn on a feeder getting under way in the turning basin at 0.6 kn, judged the pass
+/// done in 160 s, took 300 s as the feeder gathered way to 3.7 kn, and turned off for
+/// berth-1 across the feeder's bow.
+fn pass_m(own: &Own, cpa: &super::threat::Cpa, length_m: f64, other_ordered_m_s: f64) -> f64 {
+    let d = cpa.range_m + 2.0 * length_m;
+    let other_m_s = (own.speed_m_s - cpa.relative_speed_m_s)
+        .max(0.0)
+        .max(other_ordered_m_s);
+    let at = |own_m_s: f64| {
+        let closing = own_m_s - other_m_s;
+        (closing > 0.1).then(|| own_m_s * d / closing)
+    };
+    match (at(own.speed_m_s), at(own.service_m_s)) {
+        (Some(a), Some(b)) => a.min(b),
+        (a, b) => a.or(b).unwrap_or(f64::INFINITY),
     }
-    now.min(own.service_m_s * (cpa.range_m + 2.0 * length_m) / closing)
 }
 
 /// A helmsman's avoidance state, from step to step.
@@ -287,7 +298,8 @@ impl Avoider {
                         && !own.waiting
                         && room(Side::Port) - at >= abreast + a.threat.passing_distance_m
                         && (self.overtaking()
-                            || (pass_m(own, &t.cpa, a.length_m) <= own.straight_ahead_m
+                            || (pass_m(own, &t.cpa, a.length_m, s.other_ordered_m_s)
+                                <= own.straight_ahead_m
                                 && s.other_room_ahead_m >= RETURN_ROOM_L * a.length_m
                                 && own.alongside_m[0]
                                     >= abreast + a.threat.passing_distance_m)) =>

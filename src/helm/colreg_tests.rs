@@ -84,6 +84,7 @@ fn head_on(dcpa_m: f64) -> Seen {
         other_overtaking: false,
         other_stopped: false,
         other_room_ahead_m: f64::INFINITY,
+        other_ordered_m_s: 0.0,
     }
 }
 
@@ -201,6 +202,35 @@ fn a_ship_held_back_to_the_others_speed_judges_the_pass_at_its_service_speed() {
     assert_eq!(order(held(1700.0, 10.0)), None);
     assert_eq!(order(held(1600.0, 10.0)), Some((600.0, 0.1)));
     assert_eq!(order(held(1e4, 5.0)), Some((600.0, 0.1)));
+}
+
+/// The other ship is judged at the speed it is ordered to where that is more than it makes:
+/// at 5 m/s on a ship making 1 m/s, 300 m ahead, the pass takes (300 + 2 x 120) / 4 = 135 s
+/// and 675 m, which 1,000 m of straight holds; the same ship getting under way, ordered to
+/// 3 m/s, closes at 2 m/s: 1,350 m, not held; ordered to 4.95 m/s it is not passed at all.
+/// Ordered slower than it makes (slowing for a limit), it is judged at what it makes.
+#[test]
+fn a_ship_getting_under_way_is_judged_at_the_speed_it_is_ordered_to() {
+    let a = Avoidance::new(&AvoidanceSpec::default(), 120.0, 26.0, 8.7).unwrap();
+    let open_water = reach(400.0);
+    let straight = Own {
+        straight_ahead_m: 1000.0,
+        ..own(0.0)
+    };
+    let mut d = Vec::new();
+    let mut order = |ordered_m_s: f64| {
+        let seen = Seen {
+            other_ordered_m_s: ordered_m_s,
+            ..overtaking(300.0, 4.0)
+        };
+        Avoider::default()
+            .orders(&a, Some(seen), &open_water, &straight, 0.0, 1.0, &mut d)
+            .hold_back
+    };
+    assert_eq!(order(1.0), None);
+    assert_eq!(order(0.5), None);
+    assert_eq!(order(3.0), Some((300.0, 4.0)));
+    assert_eq!(order(4.95), Some((300.0, 4.0)));
 }
 
 /// Coming up on a ship it may not pass (no room to port for the pass), the helmsman holds

@@ -101,6 +101,9 @@ pub struct RouteFollower {
     /// (infinite: none seen): the room a ship overtaking it has to come back into its lane
     /// ahead of it ([`super::colreg`]).
     pub room_ahead_m: f64,
+    /// The speed it was ordered to at its last orders, m/s: what a ship thinking of passing
+    /// it takes it will make ([`super::colreg`]).
+    pub ordered_m_s: f64,
 }
 
 /// A route helmsman whose ship is slower than this through the water, ordered no faster,
@@ -152,6 +155,7 @@ impl RouteFollower {
             holding: false,
             kept_behind: None,
             room_ahead_m: f64::INFINITY,
+            ordered_m_s: 0.0,
         }
     }
 
@@ -447,6 +451,7 @@ impl RouteFollower {
         if self.arrived {
             self.behaviour = Behaviour::Arrived;
         }
+        self.ordered_m_s = u_d;
         self.holding = u_d < HOLD_M_S && speed_m_s < HOLD_M_S && !self.arrived;
         // Stopping short of a reach, or keeping distance to a ship ahead: braking. Turning on
         // its route, with no other ship to act on, the engine kept on (speed.rs).

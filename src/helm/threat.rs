@@ -226,6 +226,9 @@ pub struct Seen {
     /// (infinite: none, or not a route helmsman's ship;
     /// [`crate::helm::route::RouteFollower::room_ahead_m`]).
     pub other_room_ahead_m: f64,
+    /// The speed the other ship is ordered to, m/s (a route helmsman's last orders; its speed
+    /// through the water otherwise).
+    pub other_ordered_m_s: f64,
 }
 
 /// The threat `other` is to `own`, if any: within perception range, closing, and passing

@@ -233,6 +233,9 @@ impl World {
                         other_room_ahead_m: helms[other]
                             .route()
                             .map_or(f64::INFINITY, |r| r.room_ahead_m),
+                        other_ordered_m_s: helms[other]
+                            .route()
+                            .map_or(hulls[other].speed, |r| r.ordered_m_s),
                     });
                 }
                 let Some(p) = o.pair else { continue };
