@@ -545,6 +545,27 @@ mod tests {
         }
     }
 
+    /// A ship in a planned turn has no straight ahead to pass in; on the bench's straight
+    /// channel, out of the turn, the rest of its lane.
+    #[test]
+    fn in_a_planned_turn_nothing_is_straight_ahead() {
+        use crate::helm::turn::{TurnPlan, Turning};
+        let ships = [([10_000.0, 50.0], [30_000.0, 50.0])].into_iter();
+        let mut w = crate::traffic::bench::sailing(1, ships, &[RouteHelmSpec::default()]).unwrap();
+        w.step().unwrap();
+        let lpp = w.vessels[0].ship.lpp;
+        let r = w.helms[0].route_mut().unwrap();
+        let straight = r.straight_ahead_m(lpp);
+        assert!(straight > 19_000.0 && straight <= 20_000.0, "{straight}");
+        let plan = TurnPlan {
+            radius_m: 500.0,
+            rudder: 0.4,
+            lag_s: 20.0,
+        };
+        r.turning = Some(Turning::new([11_000.0, 50.0], 0.0, 0.5, plan));
+        assert_eq!(r.straight_ahead_m(lpp), 0.0);
+    }
+
     /// Behind a stopped ship, the speed it may keep at each gap is one it can take off, at
     /// the planned deceleration, before the gap is down to the following gap: sqrt(2 a d)
     /// far off (not d / T, which at 2 km would allow 15 m/s), d / T close in. Behind a moving
