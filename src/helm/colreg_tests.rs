@@ -85,6 +85,7 @@ fn head_on(dcpa_m: f64) -> Seen {
         other_stopped: false,
         other_room_ahead_m: f64::INFINITY,
         other_ordered_m_s: 0.0,
+        other_length_m: 120.0,
     }
 }
 

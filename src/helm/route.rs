@@ -351,11 +351,14 @@ impl RouteFollower {
         let mut keeping = false;
         // The ship ahead in the lane, or, holding back behind a ship it may not pass that is
         // not in its lane (stopped across it, or on its bank), that ship: its gap midship to
-        // midship less a length (two ships of this one's length), its speed this one's less
-        // the speed it closes at.
+        // midship less half of each ship's length, its speed this one's less the speed it
+        // closes at. (Less this one's whole length, the gap to a longer ship was taken as
+        // wider than it is: measured on the harbour's 6 h with incidents cleared, 7 of 13
+        // contacts between two ships were a ship holding back running into the one ahead.)
+        let other_lpp = felt.threat.map_or(v.ship.lpp, |s| s.other_length_m);
         let held = avoid.and_then(|o| o.hold_back).map(|(range, closing)| {
             let a = Ahead {
-                gap_m: range - v.ship.lpp,
+                gap_m: range - 0.5 * (v.ship.lpp + other_lpp),
                 speed_m_s: (v.state[3] - closing).max(0.0),
                 id: 0,
                 oncoming: false,

@@ -229,6 +229,8 @@ pub struct Seen {
     /// The speed the other ship is ordered to, m/s (a route helmsman's last orders; its speed
     /// through the water otherwise).
     pub other_ordered_m_s: f64,
+    /// The other ship's length, m.
+    pub other_length_m: f64,
 }
 
 /// The threat `other` is to `own`, if any: within perception range, closing, and passing

@@ -236,6 +236,7 @@ impl World {
                         other_ordered_m_s: helms[other]
                             .route()
                             .map_or(hulls[other].speed, |r| r.ordered_m_s),
+                        other_length_m: hulls[other].lpp,
                     });
                 }
                 let Some(p) = o.pair else { continue };
