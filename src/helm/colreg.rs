@@ -103,7 +103,7 @@ pub struct Own {
 
 /// The room ahead of a ship to be overtaken, to the ship it has ahead in its lane, that a
 /// pass asks for, in the overtaking ship's lengths: a length to come back into the lane in and
-/// a length clear either side of it (the pass ends a length clear ahead, [`pass_s`]). A
+/// a length clear either side of it (the pass ends a length clear ahead). A
 /// choice, measured: passing a ship that kept its distance to a slower one ahead, a general
 /// cargo ship came alongside it in the bend into the bundled harbour's basin with no room
 /// to come back ahead of it, and the two touched as the one passed turned.

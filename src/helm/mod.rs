@@ -14,6 +14,7 @@ pub mod bank_stiffness;
 pub mod check_helm;
 pub mod colreg;
 pub mod decision;
+pub mod follow;
 pub mod los;
 pub mod nomoto;
 pub mod passage;
