@@ -185,6 +185,43 @@ impl Track {
     pub fn length_m(&self) -> f64 {
         (0..self.segments()).map(|k| self.segment_length_m(k)).sum()
     }
+
+    /// Where `point` lies on the track from segment `from` on, no further along than
+    /// `until_m`: its distance along the track, m, and across it, m (positive: to starboard),
+    /// on the segment nearest to it (its foot clamped to the segment, so that a point off the
+    /// outside of a bend is taken at the bend, at its distance from it). None if no segment
+    /// starts before `until_m`. With the segment it is on.
+    pub fn locate(&self, from: usize, point: [f64; 2], until_m: f64) -> Option<Located> {
+        let mut best: Option<(f64, Located)> = None;
+        for k in from..self.segments() {
+            if self.start_m[k] > until_m {
+                break;
+            }
+            let (s, e, len, _) = project(self, k, point);
+            let foot = s.clamp(0.0, len);
+            let off = (s - foot).hypot(e);
+            if best.is_none_or(|b| off < b.0) {
+                let at = Located {
+                    along_m: self.start_m[k] + foot,
+                    across_m: off.copysign(e),
+                    segment: k,
+                };
+                best = Some((off, at));
+            }
+        }
+        best.map(|b| b.1)
+    }
+}
+
+/// A point as located on a track ([`Track::locate`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Located {
+    /// Its distance along the track, m.
+    pub along_m: f64,
+    /// Its distance across the track, m (positive: to starboard).
+    pub across_m: f64,
+    /// The segment it is on.
+    pub segment: usize,
 }
 
 /// The bend after a segment, onto the next segment at least the track's turn probe long (the
@@ -456,5 +493,30 @@ mod tests {
             integral: 0.1,
         };
         assert_eq!(l.integrate(3.0, -5.0, 10.0), -l.integrate(-3.0, 5.0, 10.0));
+    }
+    /// A point is located on the segment nearest to it, counted along the track: on the
+    /// first leg, on the second, and off the outside of the bend at its distance from the
+    /// bend's point; mirrored across the track, the same along and the opposite across; no
+    /// further than asked.
+    #[test]
+    fn a_point_is_located_along_and_across_the_track() {
+        let t = track();
+        let at = |p: [f64; 2]| t.locate(0, p, f64::INFINITY).unwrap();
+        let a = at([400.0, 30.0]);
+        assert_eq!((a.along_m, a.across_m, a.segment), (400.0, 30.0, 0));
+        let b = at([970.0, 600.0]);
+        assert!((b.along_m - 1600.0).abs() < 1e-9 && (b.across_m - 30.0).abs() < 1e-9);
+        assert_eq!(b.segment, 1);
+        // Off the outside of the bend: 30 m north and 40 m west of it, 50 m to port.
+        let c = at([1030.0, -40.0]);
+        assert!((c.along_m - 1000.0).abs() < 1e-9 && (c.across_m + 50.0).abs() < 1e-9);
+        let m = t.locate(0, [400.0, -30.0], f64::INFINITY).unwrap();
+        assert_eq!((m.along_m, m.across_m), (400.0, -30.0));
+        // From the second segment on, a point beside the first is located against the second.
+        let d = t.locate(1, [400.0, 30.0], f64::INFINITY).unwrap();
+        assert_eq!((d.along_m, d.across_m, d.segment), (1030.0, 600.0, 1));
+        // Not past 500 m along: the second leg is not looked at.
+        assert_eq!(t.locate(0, [970.0, 600.0], 500.0).unwrap().segment, 0);
+        assert!(t.locate(1, [970.0, 600.0], 500.0).is_none());
     }
 }

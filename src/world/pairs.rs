@@ -71,6 +71,39 @@ pub fn ahead_along(
     })
 }
 
+/// [`ahead_of`] along a route's track: `other` located on the track of `route`, `own`'s
+/// helmsman (from the segment before its own, no further on than twice their distance),
+/// ahead of `own`'s midship along it and, across it, within the lane's width (as in
+/// [`ahead_along`]) of where `own` is across it; its gap counted along the track, its speed
+/// along the track's segment there. A ship ahead on the route round a bend is off a straight
+/// look along the heading or the lane's course (measured on the bundled harbour's 6 h runs: a
+/// general cargo ship turning at the fork after an inland ship saw it 30 m off its heading's
+/// line and 70 m off the new lane's, gathered way while the other stopped ahead, and ran into
+/// it). Only a ship going its way is taken: one coming the other way is collision
+/// avoidance's.
+pub fn ahead_on_track(
+    route: &crate::helm::route::RouteFollower,
+    own: &ship_ship::Hull,
+    other: &ship_ship::Hull,
+) -> Option<Ahead> {
+    let (dx, dy) = (other.x - own.x, other.y - own.y);
+    let until = route.along_m + 2.0 * dx.hypot(dy);
+    let from = route.segment.saturating_sub(1);
+    let at = route.track.locate(from, [other.x, other.y], until)?;
+    let lane = 0.5 * (own.beam + other.beam) + 0.25 * own.beam;
+    let (s, c) = route.track.direction_rad(at.segment).sin_cos();
+    let along_speed = other.speed * (other.cos_psi * c + other.sin_psi * s);
+    (at.along_m > route.along_m
+        && (at.across_m - route.cross_track_m).abs() < lane
+        && along_speed >= -ONCOMING_M_S)
+        .then_some(Ahead {
+            gap_m: at.along_m - route.along_m - 0.5 * (own.lpp + other.lpp),
+            speed_m_s: along_speed.max(0.0),
+            id: 0,
+            oncoming: false,
+        })
+}
+
 /// Where `other`'s midship lies from `own`'s along a direction `(sin, cos)` and across it
 /// (positive: to starboard of it), m.
 pub fn along_across(
@@ -180,10 +213,10 @@ impl World {
         let work = |(k, (f, v)): (usize, (&mut Felt, &mut Vessel))| {
             let (params, own_motion) =
                 (helms[k].threat_params(), threat::Motion::of_hull(&hulls[k]));
-            // The lane's course, for a ship on a route (ahead_along).
-            let lane = helms[k]
-                .route()
-                .map(|r| r.track.direction_rad(r.segment).sin_cos());
+            // The lane's course, for a ship on a route (ahead_along), and its track
+            // (ahead_on_track).
+            let route = helms[k].route();
+            let lane = route.map(|r| r.track.direction_rad(r.segment).sin_cos());
             for &pk in &incidence[start[k] as usize..start[k + 1] as usize] {
                 let (i, j) = pairs[pk as usize];
                 let o = &out[pk as usize];
@@ -193,7 +226,8 @@ impl World {
                 let along_lane = lane
                     .and_then(|l| ahead_along(&hulls[k], &hulls[other], l))
                     .filter(|a| !a.oncoming);
-                if let Some(a) = [ahead_of(&hulls[k], &hulls[other]), along_lane]
+                let on_track = route.and_then(|r| ahead_on_track(r, &hulls[k], &hulls[other]));
+                if let Some(a) = [ahead_of(&hulls[k], &hulls[other]), along_lane, on_track]
                     .into_iter()
                     .flatten()
                     .min_by(|a, b| a.gap_m.total_cmp(&b.gap_m))
@@ -379,5 +413,51 @@ mod tests {
             )
             .is_none()
         );
+    }
+    /// Round a 90 deg bend (north 2 km, then east or, mirrored, west), a ship 300 m past
+    /// the corner going the route's way is ahead of one 100 m before it, its gap counted
+    /// along the track (400 m, less half of each length), though it lies far off the
+    /// heading's line; the same mirrored. One 60 m off the lane, or coming the other way, is
+    /// not ahead; nor is one behind.
+    #[test]
+    fn a_ship_round_a_bend_on_the_route_is_ahead() {
+        use crate::helm::los::Track;
+        use crate::helm::route::{RouteFollower, RouteHelmSpec, RouteParams};
+        use crate::ship::{ModelOptions, Vessel, library};
+        use std::f64::consts::FRAC_PI_2;
+        use std::sync::Arc;
+        let ship = library::load("inland").unwrap();
+        let params = Arc::new(RouteParams::new(
+            &RouteHelmSpec::default(),
+            ship.lpp,
+            ship.beam,
+            ship.draught,
+        ));
+        let v = Vessel::new("v", ship.clone(), 10.0, ModelOptions::default());
+        let (l, b) = (ship.lpp, ship.beam);
+        for side in [1.0, -1.0] {
+            let track = Arc::new(Track::new(
+                vec![[0.0, 0.0], [2000.0, 0.0], [2000.0, side * 2000.0]],
+                vec![f64::INFINITY; 2],
+                0.0,
+            ));
+            let mut r = RouteFollower::new(track, params.clone(), &v, 4.0, 0.0);
+            r.along_m = 1900.0;
+            let own = ship_ship::Hull::new(1900.0, 0.0, 0.0, 3.0, l, b, 3.0, 8.0);
+            let other = |across: f64, psi: f64, y: f64| {
+                ship_ship::Hull::new(2000.0 - side * across, y, psi, 2.0, l, b, 3.0, 8.0)
+            };
+            let east = side * FRAC_PI_2;
+            let past = other(0.0, east, side * 300.0);
+            assert!(ahead_of(&own, &past).is_none());
+            let a = ahead_on_track(&r, &own, &past).unwrap();
+            assert!((a.gap_m - (400.0 - l)).abs() < 1e-9, "{side}: {a:?}");
+            assert!((a.speed_m_s - 2.0).abs() < 1e-9 && !a.oncoming);
+            assert!(ahead_on_track(&r, &own, &other(60.0, east, side * 300.0)).is_none());
+            let back = east + std::f64::consts::PI;
+            assert!(ahead_on_track(&r, &own, &other(0.0, back, side * 300.0)).is_none());
+            let behind = ship_ship::Hull::new(1500.0, 0.0, 0.0, 2.0, l, b, 3.0, 8.0);
+            assert!(ahead_on_track(&r, &own, &behind).is_none());
+        }
     }
 }
