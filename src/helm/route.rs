@@ -466,24 +466,28 @@ impl RouteFollower {
         // Stopping short of a reach, or keeping distance to a ship ahead: braking. Turning on
         // its route, with no other ship to act on, the engine kept on (speed.rs).
         let braking = wait.is_some() || keeping;
+        let hard_over = v.rudder_order.abs() >= speed::KICK_RUDDER * v.ship.rudder.max;
         v.rps_order = if braking {
             let n = self
                 .speed
                 .order_braking(u_d, v.state[3], dt, v.ship.max_rps);
             self.speed
                 .lift_astern(n, u_d, v.state[3], v.rps, v.ship.rps_rate)
-        } else if avoid.and_then(|o| o.speed_cap_m_s).is_none()
-            && (v.rudder_order - self.neutral).abs() > speed::TURN_REVS_RUDDER_DEG.to_radians()
+        } else if (v.rudder_order - self.neutral).abs() > speed::TURN_REVS_RUDDER_DEG.to_radians()
+            && (avoid.and_then(|o| o.speed_cap_m_s).is_none() || hard_over)
         {
-            // Acting on another ship, the revolutions of its speed only, no kick; giving way
-            // at a capped speed (rule 8(e)), no floor: it slows. Measured on the bundled
-            // harbour: a general cargo ship passing another in its turn into a berth arm,
-            // hard over at 17 rpm (the orders of a ship easing), turned at 0.16 deg/s and
-            // ended on the arm's bank.
+            // Acting on another ship, the revolutions of its speed only, no kick. Giving way
+            // at a capped speed (rule 8(e)), no floor, so that it slows, unless hard over:
+            // a ship that has lost its turn keeps the revolutions that steer it. Measured on
+            // the bundled harbour: a general cargo ship passing another in its turn into a
+            // berth arm, hard over at 17 rpm (the orders of a ship easing), turned at 0.16
+            // deg/s and ended on the arm's bank; and on its 6 h runs, general cargo ships
+            // leaving the anchorage, giving way to inbound ships as they turned into the
+            // outer channel, swung 23 deg past the channel's course, hard over at 22-33 rpm
+            // for four minutes, crossed into the inbound lane and ran into the ship they
+            // gave way to.
             let (u, max_rps) = (v.state[3], v.ship.max_rps);
-            if self.avoider.role().is_none()
-                && v.rudder_order.abs() >= speed::KICK_RUDDER * v.ship.rudder.max
-            {
+            if self.avoider.role().is_none() && hard_over {
                 self.speed
                     .order_kick(u_d, u, dt, max_rps, self.service_speed_m_s)
             } else {

@@ -74,7 +74,11 @@ pub fn ahead_along(
 /// [`ahead_of`] along a route's track: `other` located on the track of `route`, `own`'s
 /// helmsman (from the segment before its own, no further on than twice their distance),
 /// ahead of `own`'s midship along it and, across it, within the lane's width (as in
-/// [`ahead_along`]) of where `own` is across it; its gap counted along the track, its speed
+/// [`ahead_along`]) of where `own` is across it. A stopped ship is in the way with
+/// `stopped_clear_m` (the passing distance) between the sides rather than a quarter beam: a
+/// ship does not stop beside another that waits (measured there: an inland ship waiting for
+/// the basin stopped 8 m abeam of another waiting 20 m off the lane, and the two touched as
+/// the first got under way). Its gap counted along the track, its speed
 /// along the track's segment there. A ship ahead on the route round a bend is off a straight
 /// look along the heading or the lane's course (measured on the bundled harbour's 6 h runs: a
 /// general cargo ship turning at the fork after an inland ship saw it 30 m off its heading's
@@ -85,12 +89,18 @@ pub fn ahead_on_track(
     route: &crate::helm::route::RouteFollower,
     own: &ship_ship::Hull,
     other: &ship_ship::Hull,
+    stopped_clear_m: f64,
 ) -> Option<Ahead> {
     let (dx, dy) = (other.x - own.x, other.y - own.y);
     let until = route.along_m + 2.0 * dx.hypot(dy);
     let from = route.segment.saturating_sub(1);
     let at = route.track.locate(from, [other.x, other.y], until)?;
-    let lane = 0.5 * (own.beam + other.beam) + 0.25 * own.beam;
+    let clear = if other.speed.abs() < threat::STOPPED_M_S {
+        stopped_clear_m.max(0.25 * own.beam)
+    } else {
+        0.25 * own.beam
+    };
+    let lane = 0.5 * (own.beam + other.beam) + clear;
     let (s, c) = route.track.direction_rad(at.segment).sin_cos();
     let along_speed = other.speed * (other.cos_psi * c + other.sin_psi * s);
     (at.along_m > route.along_m
@@ -226,7 +236,9 @@ impl World {
                 let along_lane = lane
                     .and_then(|l| ahead_along(&hulls[k], &hulls[other], l))
                     .filter(|a| !a.oncoming);
-                let on_track = route.and_then(|r| ahead_on_track(r, &hulls[k], &hulls[other]));
+                let stopped_clear = params.map_or(0.0, |p| p.passing_distance_m);
+                let on_track =
+                    route.and_then(|r| ahead_on_track(r, &hulls[k], &hulls[other], stopped_clear));
                 if let Some(a) = [ahead_of(&hulls[k], &hulls[other]), along_lane, on_track]
                     .into_iter()
                     .flatten()
@@ -418,7 +430,7 @@ mod tests {
     /// the corner going the route's way is ahead of one 100 m before it, its gap counted
     /// along the track (400 m, less half of each length), though it lies far off the
     /// heading's line; the same mirrored. One 60 m off the lane, or coming the other way, is
-    /// not ahead; nor is one behind.
+    /// not ahead; nor is one behind. One 30 m off it is ahead only stopped.
     #[test]
     fn a_ship_round_a_bend_on_the_route_is_ahead() {
         use crate::helm::los::Track;
@@ -450,14 +462,25 @@ mod tests {
             let east = side * FRAC_PI_2;
             let past = other(0.0, east, side * 300.0);
             assert!(ahead_of(&own, &past).is_none());
-            let a = ahead_on_track(&r, &own, &past).unwrap();
+            let a = ahead_on_track(&r, &own, &past, 0.0).unwrap();
             assert!((a.gap_m - (400.0 - l)).abs() < 1e-9, "{side}: {a:?}");
             assert!((a.speed_m_s - 2.0).abs() < 1e-9 && !a.oncoming);
-            assert!(ahead_on_track(&r, &own, &other(60.0, east, side * 300.0)).is_none());
+            assert!(ahead_on_track(&r, &own, &other(60.0, east, side * 300.0), 0.0).is_none());
             let back = east + std::f64::consts::PI;
-            assert!(ahead_on_track(&r, &own, &other(0.0, back, side * 300.0)).is_none());
+            assert!(ahead_on_track(&r, &own, &other(0.0, back, side * 300.0), 0.0).is_none());
             let behind = ship_ship::Hull::new(1500.0, 0.0, 0.0, 2.0, l, b, 3.0, 8.0);
-            assert!(ahead_on_track(&r, &own, &behind).is_none());
+            assert!(ahead_on_track(&r, &own, &behind, 0.0).is_none());
+            // 30 m off the lane: under way, clear of it (the lane is a beam and a quarter
+            // wide each side); stopped, in the way with 34 m asked between the sides.
+            let moving = other(30.0, east, side * 300.0);
+            assert!(ahead_on_track(&r, &own, &moving, 34.0).is_none());
+            let stopped = ship_ship::Hull {
+                speed: 0.0,
+                ..moving
+            };
+            assert!(ahead_on_track(&r, &own, &stopped, 0.0).is_none());
+            let a = ahead_on_track(&r, &own, &stopped, 34.0).unwrap();
+            assert!(a.speed_m_s == 0.0 && a.gap_m < 400.0 - l + 1e-9);
         }
     }
 }
