@@ -83,8 +83,7 @@ pub fn ahead_along(
 /// look along the heading or the lane's course (measured on the bundled harbour's 6 h runs: a
 /// general cargo ship turning at the fork after an inland ship saw it 30 m off its heading's
 /// line and 70 m off the new lane's, gathered way while the other stopped ahead, and ran into
-/// it). Only a ship going its way is taken: one coming the other way is collision
-/// avoidance's.
+/// it). A ship coming the other way in the lane is ahead and oncoming.
 pub fn ahead_on_track(
     route: &crate::helm::route::RouteFollower,
     own: &ship_ship::Hull,
@@ -103,15 +102,14 @@ pub fn ahead_on_track(
     let lane = 0.5 * (own.beam + other.beam) + clear;
     let (s, c) = route.track.direction_rad(at.segment).sin_cos();
     let along_speed = other.speed * (other.cos_psi * c + other.sin_psi * s);
-    (at.along_m > route.along_m
-        && (at.across_m - route.cross_track_m).abs() < lane
-        && along_speed >= -ONCOMING_M_S)
-        .then_some(Ahead {
+    (at.along_m > route.along_m && (at.across_m - route.cross_track_m).abs() < lane).then_some(
+        Ahead {
             gap_m: at.along_m - route.along_m - 0.5 * (own.lpp + other.lpp),
             speed_m_s: along_speed.max(0.0),
             id: 0,
-            oncoming: false,
-        })
+            oncoming: along_speed < -ONCOMING_M_S,
+        },
+    )
 }
 
 /// Where `other`'s midship lies from `own`'s along a direction `(sin, cos)` and across it
@@ -239,7 +237,18 @@ impl World {
                 let stopped_clear = params.map_or(0.0, |p| p.passing_distance_m);
                 let on_track =
                     route.and_then(|r| ahead_on_track(r, &hulls[k], &hulls[other], stopped_clear));
-                if let Some(a) = [ahead_of(&hulls[k], &hulls[other]), along_lane, on_track]
+                // A ship coming the other way on the heading's line is ahead only in the lane
+                // (for a ship on a route): one in the other lane, seen ahead by a ship swung
+                // off its course, is collision avoidance's. Measured on the bundled harbour's
+                // 6 h runs: a general cargo ship leaving the anchorage, swung 23 deg past the
+                // outer channel's course, saw an inbound ship in the other lane on its
+                // heading's line, went astern for it while hard over, lost its steering and
+                // crossed into that lane.
+                let on_heading = ahead_of(&hulls[k], &hulls[other]).filter(|a| {
+                    !a.oncoming || route.is_none() || on_track.is_some_and(|t| t.oncoming)
+                });
+                let on_track = on_track.filter(|a| !a.oncoming);
+                if let Some(a) = [on_heading, along_lane, on_track]
                     .into_iter()
                     .flatten()
                     .min_by(|a, b| a.gap_m.total_cmp(&b.gap_m))
@@ -429,8 +438,8 @@ mod tests {
     /// Round a 90 deg bend (north 2 km, then east or, mirrored, west), a ship 300 m past
     /// the corner going the route's way is ahead of one 100 m before it, its gap counted
     /// along the track (400 m, less half of each length), though it lies far off the
-    /// heading's line; the same mirrored. One 60 m off the lane, or coming the other way, is
-    /// not ahead; nor is one behind. One 30 m off it is ahead only stopped.
+    /// heading's line; the same mirrored. One 60 m off the lane is not ahead, nor is one
+    /// behind; one coming the other way is, oncoming. One 30 m off it is ahead only stopped.
     #[test]
     fn a_ship_round_a_bend_on_the_route_is_ahead() {
         use crate::helm::los::Track;
@@ -467,7 +476,8 @@ mod tests {
             assert!((a.speed_m_s - 2.0).abs() < 1e-9 && !a.oncoming);
             assert!(ahead_on_track(&r, &own, &other(60.0, east, side * 300.0), 0.0).is_none());
             let back = east + std::f64::consts::PI;
-            assert!(ahead_on_track(&r, &own, &other(0.0, back, side * 300.0), 0.0).is_none());
+            let oncoming = ahead_on_track(&r, &own, &other(0.0, back, side * 300.0), 0.0);
+            assert!(oncoming.is_some_and(|a| a.oncoming && a.speed_m_s == 0.0));
             let behind = ship_ship::Hull::new(1500.0, 0.0, 0.0, 2.0, l, b, 3.0, 8.0);
             assert!(ahead_on_track(&r, &own, &behind, 0.0).is_none());
             // 30 m off the lane: under way, clear of it (the lane is a beam and a quarter
