@@ -99,9 +99,14 @@ impl Corridor {
 
     /// The sloped bank of `leg` (this corridor's leg) that `p` lies on, outside the corridor
     /// and abeam its segment, below the waterline: seen at minus its distance beyond the toe,
-    /// and whether it lies to starboard of a vessel heading `psi` (rad). None beyond the
-    /// segment's ends, beyond a quay or an open side, or above the waterline.
-    fn on_slope(&self, p: [f64; 2], leg: &LegSection, psi: f64) -> Option<(BankSeen, bool)> {
+    /// and whether it lies to starboard of a vessel whose heading's (sin, cos) is `heading`.
+    /// None beyond the segment's ends, beyond a quay or an open side, or above the waterline.
+    fn on_slope(
+        &self,
+        p: [f64; 2],
+        leg: &LegSection,
+        heading: (f64, f64),
+    ) -> Option<(BankSeen, bool)> {
         let (px, py) = (p[0] - self.a[0], p[1] - self.a[1]);
         let along = px * self.d[0] + py * self.d[1];
         if !(0.0..=self.len).contains(&along) {
@@ -119,8 +124,7 @@ impl Corridor {
         }
         // The bank lies outward, across the corridor: (-d_east, d_north) for its right side.
         let out = [-self.d[1] * off.signum(), self.d[0] * off.signum()];
-        let (s, co) = psi.sin_cos();
-        let starboard = co * out[1] - s * out[0] >= 0.0;
+        let starboard = to_starboard(heading, out);
         Some((
             BankSeen {
                 distance_to_toe_m: -beyond,
@@ -493,8 +497,7 @@ impl Geometry {
             let q = self.banks[i as usize].closest(p);
             let (ex, ey) = (q[0] - p[0], q[1] - p[1]);
             let d2 = ex * ex + ey * ey;
-            // Starboard of the heading: cross(heading, q - p) >= 0 in (north, east).
-            let side = usize::from(co * ey - s * ex >= 0.0);
+            let side = usize::from(to_starboard((s, co), [ex, ey]));
             if d2 < best[side].0 {
                 best[side] = (d2, i);
             }
@@ -563,7 +566,7 @@ impl Geometry {
         let beyond_open = (off > leg.half_width && leg.right == Bank::Open)
             || (off < -leg.half_width && leg.left == Bank::Open);
         // Beyond the toe of a sloped bank (module header): that bank, at minus the distance.
-        let on_slope = (d > c.r).then(|| c.on_slope(p, leg, psi)).flatten();
+        let on_slope = (d > c.r).then(|| c.on_slope(p, leg, (s, co))).flatten();
         if let Some((seen, starboard)) = on_slope {
             *(if starboard { &mut stbd } else { &mut port }) = Some(seen);
         }
@@ -589,6 +592,12 @@ fn node_at(f: &Fairway, leg: usize, p: [f64; 2]) -> Option<usize> {
     [l.from, l.to]
         .into_iter()
         .find(|&n| dist(f.nodes[n].position, p) < 1e-9)
+}
+
+/// Whether the direction `v` = [north, east] points to starboard of a heading whose
+/// `(sin, cos)` is `heading`: cross(heading, v) >= 0 in (north, east).
+fn to_starboard((s, co): (f64, f64), v: [f64; 2]) -> bool {
+    co * v[1] - s * v[0] >= 0.0
 }
 
 #[cfg(test)]

@@ -59,16 +59,28 @@ pub fn ahead_along(
     (s, c): (f64, f64),
 ) -> Option<Ahead> {
     let (along, across) = along_across(own, other, (s, c));
-    let lateral = across.abs();
-    let lane = 0.5 * (own.beam + other.beam) + 0.25 * own.beam;
-    // The other's heading against the direction looked along.
-    let cos_between = other.cos_psi * c + other.sin_psi * s;
-    (along > 0.0 && lateral < lane).then_some(Ahead {
-        gap_m: along - 0.5 * (own.lpp + other.lpp),
-        speed_m_s: (other.speed * cos_between).max(0.0),
-        id: 0,
-        oncoming: other.speed * cos_between < -ONCOMING_M_S,
-    })
+    (along > 0.0 && across.abs() < lane_half_width_m(own, other, 0.0))
+        .then(|| Ahead::going(along - 0.5 * (own.lpp + other.lpp), other, (s, c)))
+}
+
+/// How far across from `own`'s line `other`'s midship may lie and still be in its lane, m:
+/// half the two beams and a quarter of `own`'s, or `clear_m` if that is more.
+fn lane_half_width_m(own: &ship_ship::Hull, other: &ship_ship::Hull, clear_m: f64) -> f64 {
+    0.5 * (own.beam + other.beam) + clear_m.max(0.25 * own.beam)
+}
+
+impl Ahead {
+    /// `other` ahead at a gap of `gap_m`, its speed taken along the direction `(sin, cos)`
+    /// looked along (never below zero), oncoming if it comes the other way.
+    fn going(gap_m: f64, other: &ship_ship::Hull, (s, c): (f64, f64)) -> Ahead {
+        let along_speed = other.speed * (other.cos_psi * c + other.sin_psi * s);
+        Ahead {
+            gap_m,
+            speed_m_s: along_speed.max(0.0),
+            id: 0,
+            oncoming: along_speed < -ONCOMING_M_S,
+        }
+    }
 }
 
 /// [`ahead_of`] along a route's track: `other` located on the track of `route`, `own`'s
@@ -94,22 +106,13 @@ pub fn ahead_on_track(
     let until = route.along_m + 2.0 * dx.hypot(dy);
     let from = route.segment.saturating_sub(1);
     let at = route.track.locate(from, [other.x, other.y], until)?;
-    let clear = if other.speed.abs() < threat::STOPPED_M_S {
-        stopped_clear_m.max(0.25 * own.beam)
-    } else {
-        0.25 * own.beam
-    };
-    let lane = 0.5 * (own.beam + other.beam) + clear;
-    let (s, c) = route.track.direction_rad(at.segment).sin_cos();
-    let along_speed = other.speed * (other.cos_psi * c + other.sin_psi * s);
-    (at.along_m > route.along_m && (at.across_m - route.cross_track_m).abs() < lane).then_some(
-        Ahead {
-            gap_m: at.along_m - route.along_m - 0.5 * (own.lpp + other.lpp),
-            speed_m_s: along_speed.max(0.0),
-            id: 0,
-            oncoming: along_speed < -ONCOMING_M_S,
-        },
-    )
+    let stopped = other.speed.abs() < threat::STOPPED_M_S;
+    let lane = lane_half_width_m(own, other, if stopped { stopped_clear_m } else { 0.0 });
+    let direction = route.track.direction_rad(at.segment).sin_cos();
+    (at.along_m > route.along_m && (at.across_m - route.cross_track_m).abs() < lane).then(|| {
+        let gap_m = at.along_m - route.along_m - 0.5 * (own.lpp + other.lpp);
+        Ahead::going(gap_m, other, direction)
+    })
 }
 
 /// Where `other`'s midship lies from `own`'s along a direction `(sin, cos)` and across it
@@ -225,6 +228,7 @@ impl World {
             // (ahead_on_track).
             let route = helms[k].route();
             let lane = route.map(|r| r.track.direction_rad(r.segment).sin_cos());
+            let stopped_clear = params.map_or(0.0, |p| p.passing_distance_m);
             for &pk in &incidence[start[k] as usize..start[k + 1] as usize] {
                 let (i, j) = pairs[pk as usize];
                 let o = &out[pk as usize];
@@ -234,7 +238,6 @@ impl World {
                 let along_lane = lane
                     .and_then(|l| ahead_along(&hulls[k], &hulls[other], l))
                     .filter(|a| !a.oncoming);
-                let stopped_clear = params.map_or(0.0, |p| p.passing_distance_m);
                 let on_track =
                     route.and_then(|r| ahead_on_track(r, &hulls[k], &hulls[other], stopped_clear));
                 // A ship coming the other way on the heading's line is ahead only in the lane
